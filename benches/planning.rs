@@ -1,0 +1,2 @@
+//! Planning benchmarks.
+fn main() {}

@@ -1,0 +1,2 @@
+//! nsel command line.
+fn main() {}

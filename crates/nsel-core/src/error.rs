@@ -1,0 +1,146 @@
+//! The one error type of nsel-core.
+
+use core::fmt;
+
+/// Result alias used throughout nsel-core.
+pub type Result<T> = core::result::Result<T, Error>;
+
+/// Termination status of a conic solver, independent of any solver crate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum SolverStatus {
+    /// Solved to the requested tolerances.
+    Solved,
+    /// Solved to reduced accuracy only.
+    AlmostSolved,
+    /// The solver produced a certificate that the equality constraints cannot be met.
+    PrimalInfeasible,
+    /// As `PrimalInfeasible`, to reduced accuracy.
+    AlmostPrimalInfeasible,
+    /// The objective is unbounded below (cannot happen for a norm objective).
+    DualInfeasible,
+    /// As `DualInfeasible`, to reduced accuracy.
+    AlmostDualInfeasible,
+    /// The iteration limit was reached.
+    MaxIterations,
+    /// The time limit was reached.
+    MaxTime,
+    /// A numerical failure inside the solver.
+    NumericalError,
+    /// The solver stopped making progress.
+    InsufficientProgress,
+    /// Any other status.
+    Other,
+}
+
+impl SolverStatus {
+    /// The status name as a stable, lower-case string (`"solved"`, `"primal_infeasible"`, ...).
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::Solved => "solved",
+            Self::AlmostSolved => "almost_solved",
+            Self::PrimalInfeasible => "primal_infeasible",
+            Self::AlmostPrimalInfeasible => "almost_primal_infeasible",
+            Self::DualInfeasible => "dual_infeasible",
+            Self::AlmostDualInfeasible => "almost_dual_infeasible",
+            Self::MaxIterations => "max_iterations",
+            Self::MaxTime => "max_time",
+            Self::NumericalError => "numerical_error",
+            Self::InsufficientProgress => "insufficient_progress",
+            Self::Other => "other",
+        }
+    }
+}
+
+impl fmt::Display for SolverStatus {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// Everything that can go wrong in nsel-core. Bad input is reported here, never by a panic or a NaN.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum Error {
+    /// An input was NaN or infinite.
+    #[error("{field} must be finite, got {value}")]
+    NonFinite {
+        /// The offending field.
+        field: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// An input lies outside the domain of the element sets or of the planner.
+    #[error("{field} = {value} is out of range: {expected}")]
+    OutOfDomain {
+        /// The offending field.
+        field: &'static str,
+        /// Its value.
+        value: f64,
+        /// The admissible range, in words.
+        expected: &'static str,
+    },
+    /// Valid inputs whose result overflows or underflows to a non-finite value (inputs far outside
+    /// any physical range, such as a = 1e-300 m).
+    #[error("the result of {what} is not finite: the inputs are outside the representable range")]
+    NonFiniteResult {
+        /// The computation.
+        what: &'static str,
+    },
+    /// A Cartesian state that has no (elliptic, non-rectilinear) orbit.
+    #[error("degenerate state: {reason}")]
+    DegenerateState {
+        /// Why the state has no orbit.
+        reason: &'static str,
+    },
+    /// A matrix that must be inverted is singular to working precision.
+    #[error("singular matrix: {what}")]
+    Singular {
+        /// Which matrix.
+        what: &'static str,
+    },
+    /// Array dimensions do not match.
+    #[error("dimension mismatch in {what}: expected {expected}, got {got}")]
+    Dimension {
+        /// Which argument.
+        what: &'static str,
+        /// The expected length.
+        expected: usize,
+        /// The given length.
+        got: usize,
+    },
+    /// The burn spacing is not in (0, 360] deg or does not divide 360 deg.
+    #[error("burn spacing {spacing_deg} deg must be in (0, 360] deg and divide 360 deg (to 1e-9)")]
+    BurnSpacing {
+        /// The requested spacing, in degrees.
+        spacing_deg: f64,
+    },
+    /// Zero correction orbits were requested.
+    #[error("revolutions must be at least 1, got {revolutions}")]
+    Revolutions {
+        /// The requested number of correction orbits.
+        revolutions: usize,
+    },
+    /// More burns than the planner accepts in one call.
+    #[error("{burns} burns requested (burns per orbit x revolutions), more than the cap of {max}")]
+    TooManyBurns {
+        /// Burns per orbit times revolutions.
+        burns: usize,
+        /// The cap.
+        max: usize,
+    },
+    /// The element change cannot be produced by the burns (it is outside the range of B).
+    #[error(
+        "the requested element change cannot be reached with these burns (relative residual {residual:.3e}); use more burns per orbit"
+    )]
+    Infeasible {
+        /// Relative distance of the requested change from the reachable set.
+        residual: f64,
+    },
+    /// The conic solver stopped with a status other than solved.
+    #[error("the solver stopped with status {status}")]
+    Solver {
+        /// The solver's status.
+        status: SolverStatus,
+    },
+}

@@ -1,0 +1,1 @@
+//! The N-impulse planner of Sec IV.
