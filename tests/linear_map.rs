@@ -156,7 +156,9 @@ fn hcw_transition_solves_eq36() {
 /// to zeta and psi agrees with the corrected "+" form and not with the printed one.
 #[test]
 fn eq31_sign_typo() {
-    let c = nsel::ClassicalElements::new(A_GEO, 0.1, 10.0 * DEG, 35.0 * DEG, 60.0 * DEG, 20.0 * DEG).unwrap();
+    let c =
+        nsel::ClassicalElements::new(A_GEO, 0.1, 10.0 * DEG, 35.0 * DEG, 60.0 * DEG, 20.0 * DEG)
+            .unwrap();
     let n = c.to_nonsingular().unwrap();
     let theta = c.argp + c.f;
     let incl = |m: &NonsingularElements| nsel::ClassicalElements::from_nonsingular(m).unwrap().i;
@@ -168,7 +170,14 @@ fn eq31_sign_typo() {
         let eps = 1e-7;
         let di = (incl(&perturbed(&n, k, eps)) - incl(&perturbed(&n, k, -eps))) / (2.0 * eps);
         let fd = theta.cos() * di;
-        assert!((fd - corrected(coef)).abs() <= 1e-6 * fd.abs(), "{fd} vs {}", corrected(coef));
-        assert!((fd + corrected(coef)).abs() > 0.5 * fd.abs(), "the printed sign would match");
+        assert!(
+            (fd - corrected(coef)).abs() <= 1e-6 * fd.abs(),
+            "{fd} vs {}",
+            corrected(coef)
+        );
+        assert!(
+            (fd + corrected(coef)).abs() > 0.5 * fd.abs(),
+            "the printed sign would match"
+        );
     }
 }

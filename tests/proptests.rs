@@ -107,3 +107,30 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// The returned burns satisfy B dv = de to 1e-9 relative, with a certified small gap.
+    #[test]
+    fn planner_meets_the_constraint(
+        c in orbit(0.7, 170.0),
+        de in proptest::array::uniform5(-1.0..1.0f64),
+        n_idx in 0usize..4,
+    ) {
+        let spacing = [30.0, 10.0, 5.0, 1.0][n_idx] * DEG;
+        let n0 = c.to_nonsingular().unwrap();
+        let b = nsel::plan::control_matrix(&n0, spacing, MU).unwrap();
+        let de = nalgebra::Vector5::new(1e3 * de[0], 1e-3 * de[1], 1e-3 * de[2], 1e-3 * de[3], 1e-3 * de[4]);
+        let problem = nsel::plan::ImpulseProblem::new(&b, &de).unwrap();
+        let sol = nsel::plan::clarabel_backend::solve_clarabel(&problem, &Default::default()).unwrap();
+        let dv = nalgebra::DVector::from_iterator(3 * sol.dv.len(), sol.dv.iter().flatten().copied());
+        let got = &b * dv;
+        // Relative in each row's own units: the residual divided by the row's largest entry,
+        // against the size of de in the same units.
+        let scaled = |v: &nalgebra::Vector5<f64>| nalgebra::Vector5::from_fn(|i, _| v[i] / b.row(i).amax());
+        let (res, size) = (scaled(&(got - de)).amax(), scaled(&de).amax());
+        prop_assert!(res <= 1e-9 * size, "residual {res:e} vs {size:e}");
+        prop_assert!(sol.relative_gap() <= 1e-6, "gap {}", sol.relative_gap());
+    }
+}

@@ -9,7 +9,8 @@ use core::f64::consts::{PI, TAU};
 
 use crate::elements::{NonsingularElements, validate_mu};
 use crate::math::{
-    atan2, cos, floor, hypot, require_finite, require_finite_result, sin, sqrt, wrap_pi, wrap_two_pi,
+    atan2, cos, floor, hypot, require_finite, require_finite_result, sin, sqrt, wrap_pi,
+    wrap_two_pi,
 };
 use crate::{CartesianState, Error, Result};
 

@@ -22,11 +22,14 @@ mod imp {
     pub fn floor(x: f64) -> f64 {
         x.floor()
     }
+    pub fn round(x: f64) -> f64 {
+        x.round()
+    }
 }
 
 #[cfg(not(feature = "std"))]
 mod imp {
-    pub use libm::{atan2, cos, floor, hypot, sin, sqrt};
+    pub use libm::{atan2, cos, floor, hypot, round, sin, sqrt};
 }
 
 pub(crate) use imp::*;

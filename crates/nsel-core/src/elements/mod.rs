@@ -21,5 +21,6 @@ mod nonsingular;
 
 pub use cartesian::CartesianState;
 pub use classical::ClassicalElements;
+pub(crate) use classical::validate_shape;
 pub use nonsingular::NonsingularElements;
 pub(crate) use nonsingular::validate_mu;

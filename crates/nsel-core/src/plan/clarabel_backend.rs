@@ -1,0 +1,125 @@
+//! The Clarabel back end of the impulse SOCP (feature `clarabel`).
+
+use alloc::vec::Vec;
+
+use clarabel::algebra::CscMatrix;
+use clarabel::solver::{
+    DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus as ClarabelStatus, SupportedConeT,
+};
+use nalgebra::Vector5;
+
+use crate::plan::problem::{Cone, ConicProgram, ImpulseProblem, ImpulseSolution};
+use crate::{Error, Result, SolverStatus};
+
+/// Tolerances of the Clarabel solve.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ClarabelOptions {
+    /// Absolute and relative duality-gap tolerance (Clarabel's `tol_gap_abs`, `tol_gap_rel`).
+    pub tol_gap: f64,
+    /// Feasibility tolerance (`tol_feas`).
+    pub tol_feas: f64,
+    /// Iteration cap.
+    pub max_iter: u32,
+}
+
+impl Default for ClarabelOptions {
+    fn default() -> Self {
+        Self {
+            tol_gap: 1e-9,
+            tol_feas: 1e-9,
+            max_iter: 200,
+        }
+    }
+}
+
+fn map_status(s: ClarabelStatus) -> SolverStatus {
+    match s {
+        ClarabelStatus::Solved => SolverStatus::Solved,
+        ClarabelStatus::AlmostSolved => SolverStatus::AlmostSolved,
+        ClarabelStatus::PrimalInfeasible => SolverStatus::PrimalInfeasible,
+        ClarabelStatus::AlmostPrimalInfeasible => SolverStatus::AlmostPrimalInfeasible,
+        ClarabelStatus::DualInfeasible => SolverStatus::DualInfeasible,
+        ClarabelStatus::AlmostDualInfeasible => SolverStatus::AlmostDualInfeasible,
+        ClarabelStatus::MaxIterations => SolverStatus::MaxIterations,
+        ClarabelStatus::MaxTime => SolverStatus::MaxTime,
+        ClarabelStatus::NumericalError => SolverStatus::NumericalError,
+        ClarabelStatus::InsufficientProgress => SolverStatus::InsufficientProgress,
+        _ => SolverStatus::Other,
+    }
+}
+
+/// Solves the impulse problem with Clarabel.
+///
+/// # Errors
+/// [`Error::Infeasible`] if de is outside the range of B; [`Error::Solver`] carrying the status for
+/// any termination other than solved.
+pub fn solve_clarabel(
+    problem: &ImpulseProblem,
+    options: &ClarabelOptions,
+) -> Result<ImpulseSolution> {
+    problem.check_reachable()?;
+    if problem.is_trivial() {
+        return Ok(problem.zero_solution());
+    }
+    let program = problem.conic_program();
+    let (x, z, status, iterations) = solve_conic(&program, options)?;
+    let status = map_status(status);
+    match status {
+        SolverStatus::Solved => {}
+        SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => {
+            return Err(Error::Infeasible {
+                residual: problem.reachability_residual(),
+            });
+        }
+        _ => return Err(Error::Solver { status }),
+    }
+    let n = problem.burns();
+    let v: Vec<f64> = (0..n)
+        .flat_map(|j| x[4 * j + 1..4 * j + 4].iter().copied())
+        .collect();
+    // Clarabel's dual objective is -b.z; with b = (de', 0) the multiplier is p = -z[..5].
+    let p = -Vector5::from_column_slice(&z[..5]);
+    Ok(problem.finish(&v, &p, status, iterations))
+}
+
+/// Runs Clarabel on a conic program; returns (x, z, status, iterations).
+fn solve_conic(
+    program: &ConicProgram,
+    options: &ClarabelOptions,
+) -> Result<(Vec<f64>, Vec<f64>, ClarabelStatus, u32)> {
+    let a = CscMatrix::new(
+        program.rows,
+        program.cols,
+        program.col_ptr.clone(),
+        program.row_idx.clone(),
+        program.values.clone(),
+    );
+    let p = CscMatrix::zeros((program.cols, program.cols));
+    let cones: Vec<SupportedConeT<f64>> = program
+        .cones
+        .iter()
+        .map(|c| match *c {
+            Cone::Zero(d) => SupportedConeT::ZeroConeT(d),
+            Cone::SecondOrder(d) => SupportedConeT::SecondOrderConeT(d),
+        })
+        .collect();
+    let settings = DefaultSettingsBuilder::default()
+        .verbose(false)
+        .tol_gap_abs(options.tol_gap)
+        .tol_gap_rel(options.tol_gap)
+        .tol_feas(options.tol_feas)
+        .max_iter(options.max_iter)
+        .build()
+        .map_err(|_| Error::Solver {
+            status: SolverStatus::Other,
+        })?;
+    let mut solver =
+        DefaultSolver::new(&p, &program.q, &a, &program.b, &cones, settings).map_err(|_| {
+            Error::Solver {
+                status: SolverStatus::NumericalError,
+            }
+        })?;
+    solver.solve();
+    let s = &solver.solution;
+    Ok((s.x.clone(), s.z.clone(), s.status, s.iterations))
+}

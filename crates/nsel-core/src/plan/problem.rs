@@ -1,0 +1,362 @@
+//! The minimum-fuel impulse problem of Eq (92), independent of any solver:
+//!
+//! ```text
+//! minimise  sum_j ||dv_j||    subject to   B dv = de
+//! ```
+//!
+//! with B of size 5 x 3N (Eq 90). Its dual has 5 unknowns p (Eq 92's multipliers):
+//! `maximise p . de  subject to  ||B_j^T p|| <= 1` for every burn j; any dual-feasible p is a
+//! certified lower bound on the fuel cost.
+//!
+//! The rows of B mix metres (a) with dimensionless elements, so the problem is equilibrated before
+//! any solver sees it: each row is divided by its largest entry and the velocity unit is chosen so
+//! the scaled right-hand side has unit size. The optimum does not depend on the units the caller
+//! uses; the scaling is undone in [`ImpulseProblem::finish`], which also projects the solver's dv
+//! onto `B dv = de` and recomputes the certificate from the dual vector alone.
+
+use alloc::vec::Vec;
+
+use nalgebra::{DMatrix, DVector, Matrix5, SymmetricEigen, Vector3, Vector5};
+
+use crate::math::sqrt;
+use crate::{Error, Result, SolverStatus};
+
+/// Relative size below which an eigenvalue of `B B^T` counts as zero (the direction is unreachable).
+const NULL_EIGENVALUE: f64 = 1e-13;
+/// Relative distance of de from the range of B above which the problem is infeasible.
+const INFEASIBLE_RESIDUAL: f64 = 1e-8;
+
+/// A cone of the conic formulation, in the order the rows appear.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Cone {
+    /// `dim` equality rows (`A x + s = b` with `s = 0`).
+    Zero(usize),
+    /// A second-order cone of dimension `dim`, ordered (t, x): `||x|| <= t`.
+    SecondOrder(usize),
+}
+
+/// An alloc-only conic program `min q.x  s.t.  A x + s = b, s in K`, with A in compressed sparse
+/// column form: the input any conic solver back end consumes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ConicProgram {
+    /// Number of rows of A.
+    pub rows: usize,
+    /// Number of variables.
+    pub cols: usize,
+    /// Linear cost.
+    pub q: Vec<f64>,
+    /// Column pointers of A (length cols + 1).
+    pub col_ptr: Vec<usize>,
+    /// Row index of each stored entry.
+    pub row_idx: Vec<usize>,
+    /// Value of each stored entry.
+    pub values: Vec<f64>,
+    /// Right-hand side.
+    pub b: Vec<f64>,
+    /// Cones, in row order.
+    pub cones: Vec<Cone>,
+}
+
+/// The solved impulse problem, in the caller's units (m/s for dv).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ImpulseSolution {
+    /// Velocity change of each burn in the local (radial, in-track, cross-track) frame, m/s.
+    pub dv: Vec<[f64; 3]>,
+    /// Total cost sum_j ||dv_j||, m/s.
+    pub cost: f64,
+    /// Certified lower bound on the optimal cost (dual objective of a feasible dual point), m/s.
+    pub lower_bound: f64,
+    /// The dual vector p (one entry per element row); `||B_j^T p|| <= 1` for every burn.
+    pub dual: [f64; 5],
+    /// `||B dv - de|| / ||de||` in the equilibrated rows, after projection.
+    pub constraint_residual: f64,
+    /// The solver's termination status.
+    pub status: SolverStatus,
+    /// Solver iterations.
+    pub iterations: u32,
+}
+
+impl ImpulseSolution {
+    /// Duality gap cost - lower bound, m/s.
+    pub fn gap(&self) -> f64 {
+        self.cost - self.lower_bound
+    }
+
+    /// Duality gap relative to the cost (zero for a zero-cost plan).
+    pub fn relative_gap(&self) -> f64 {
+        if self.cost > 0.0 {
+            self.gap() / self.cost
+        } else {
+            0.0
+        }
+    }
+}
+
+/// The equilibrated problem `min sum ||v_j||  s.t.  B' v = de'` with `B' = D B`,
+/// `de' = D de / sigma` and `dv = sigma v`.
+#[derive(Debug, Clone)]
+pub struct ImpulseProblem {
+    b: DMatrix<f64>,
+    de: Vector5<f64>,
+    row_scale: Vector5<f64>,
+    velocity_scale: f64,
+    /// Eigen-decomposition of B' B'^T, for the range test and the projection.
+    gram: SymmetricEigen<f64, nalgebra::Const<5>>,
+}
+
+impl ImpulseProblem {
+    /// Validates and equilibrates `B` (5 x 3N, Eq 90) and `de` (a [m], xi, eta, zeta, psi).
+    ///
+    /// # Errors
+    /// [`Error::Dimension`] if B is not 5 x 3N with N >= 1; [`Error::NonFinite`] for NaN or inf.
+    pub fn new(b: &DMatrix<f64>, de: &Vector5<f64>) -> Result<Self> {
+        if b.nrows() != 5 {
+            return Err(Error::Dimension {
+                what: "rows of B",
+                expected: 5,
+                got: b.nrows(),
+            });
+        }
+        if b.ncols() == 0 || b.ncols() % 3 != 0 {
+            return Err(Error::Dimension {
+                what: "columns of B (3 per burn)",
+                expected: 3 * (b.ncols() / 3).max(1),
+                got: b.ncols(),
+            });
+        }
+        if let Some(&value) = b.iter().find(|x| !x.is_finite()) {
+            return Err(Error::NonFinite { field: "B", value });
+        }
+        if let Some(&value) = de.iter().find(|x| !x.is_finite()) {
+            return Err(Error::NonFinite { field: "de", value });
+        }
+        let row_scale = Vector5::from_fn(|i, _| {
+            let m = b.row(i).amax();
+            if m > 0.0 { 1.0 / m } else { 1.0 }
+        });
+        let mut scaled = b.clone();
+        for i in 0..5 {
+            scaled.row_mut(i).scale_mut(row_scale[i]);
+        }
+        let de_rows = de.component_mul(&row_scale);
+        let velocity_scale = de_rows.amax();
+        let de_scaled = if velocity_scale > 0.0 {
+            de_rows / velocity_scale
+        } else {
+            de_rows
+        };
+        let gram = SymmetricEigen::new(gram_matrix(&scaled));
+        Ok(Self {
+            b: scaled,
+            de: de_scaled,
+            row_scale,
+            velocity_scale,
+            gram,
+        })
+    }
+
+    /// Number of burns N.
+    pub fn burns(&self) -> usize {
+        self.b.ncols() / 3
+    }
+
+    /// The equilibrated matrix B' = D B.
+    pub fn scaled_matrix(&self) -> &DMatrix<f64> {
+        &self.b
+    }
+
+    /// The equilibrated right-hand side de' = D de / sigma (unit max-norm unless de = 0).
+    pub fn scaled_target(&self) -> &Vector5<f64> {
+        &self.de
+    }
+
+    /// The row scale D.
+    pub fn row_scale(&self) -> &Vector5<f64> {
+        &self.row_scale
+    }
+
+    /// The velocity unit sigma, m/s: dv = sigma v.
+    pub fn velocity_scale(&self) -> f64 {
+        self.velocity_scale
+    }
+
+    /// Whether de = 0 (the optimum is no burn at all).
+    pub fn is_trivial(&self) -> bool {
+        self.velocity_scale == 0.0
+    }
+
+    /// Relative distance of de from the range of B, in the equilibrated rows.
+    pub fn reachability_residual(&self) -> f64 {
+        let lmax = self.gram.eigenvalues.amax();
+        let mut null = 0.0;
+        for k in 0..5 {
+            if self.gram.eigenvalues[k] <= NULL_EIGENVALUE * lmax {
+                let c = self.gram.eigenvectors.column(k).dot(&self.de);
+                null += c * c;
+            }
+        }
+        let norm = self.de.norm();
+        if norm > 0.0 { sqrt(null) / norm } else { 0.0 }
+    }
+
+    /// Checks that de lies in the range of B.
+    ///
+    /// # Errors
+    /// [`Error::Infeasible`] with the relative residual when it does not.
+    pub fn check_reachable(&self) -> Result<()> {
+        let residual = self.reachability_residual();
+        if residual > INFEASIBLE_RESIDUAL {
+            Err(Error::Infeasible { residual })
+        } else {
+            Ok(())
+        }
+    }
+
+    /// The solution of a trivial problem (de = 0): no burns, zero cost, certified by p = 0.
+    pub fn zero_solution(&self) -> ImpulseSolution {
+        ImpulseSolution {
+            dv: alloc::vec![[0.0; 3]; self.burns()],
+            cost: 0.0,
+            lower_bound: 0.0,
+            dual: [0.0; 5],
+            constraint_residual: 0.0,
+            status: SolverStatus::Solved,
+            iterations: 0,
+        }
+    }
+
+    /// The SOCP in conic form. Variables are (t_1, v_1, ..., t_N, v_N), 4 per burn; the first five
+    /// rows are the zero cone `B' v = de'`, then one 4-dimensional second-order cone `(t_j, v_j)`
+    /// per burn; the cost is `sum t_j`.
+    pub fn conic_program(&self) -> ConicProgram {
+        let n = self.burns();
+        let (rows, cols) = (5 + 4 * n, 4 * n);
+        let mut col_ptr = Vec::with_capacity(cols + 1);
+        let mut row_idx = Vec::with_capacity(n * 19);
+        let mut values = Vec::with_capacity(n * 19);
+        col_ptr.push(0);
+        for j in 0..n {
+            row_idx.push(5 + 4 * j);
+            values.push(-1.0);
+            col_ptr.push(row_idx.len());
+            for k in 0..3 {
+                for (i, &bij) in self.b.column(3 * j + k).iter().enumerate() {
+                    if bij != 0.0 {
+                        row_idx.push(i);
+                        values.push(bij);
+                    }
+                }
+                row_idx.push(5 + 4 * j + 1 + k);
+                values.push(-1.0);
+                col_ptr.push(row_idx.len());
+            }
+        }
+        let mut q = alloc::vec![0.0; cols];
+        let mut b = alloc::vec![0.0; rows];
+        for j in 0..n {
+            q[4 * j] = 1.0;
+        }
+        b[..5].copy_from_slice(self.de.as_slice());
+        let mut cones = Vec::with_capacity(n + 1);
+        cones.push(Cone::Zero(5));
+        cones.extend(core::iter::repeat_n(Cone::SecondOrder(4), n));
+        ConicProgram {
+            rows,
+            cols,
+            q,
+            col_ptr,
+            row_idx,
+            values,
+            b,
+            cones,
+        }
+    }
+
+    /// Turns a solver's equilibrated primal `v` (3N values) and dual `p` (5 values, with the sign
+    /// convention `p . de'` = dual objective) into an [`ImpulseSolution`] in the caller's units.
+    ///
+    /// The primal is projected onto `B' v = de'` (least-norm correction), the cost is recomputed
+    /// from it, and the lower bound is recomputed from p alone after scaling p into the dual
+    /// feasible set, so the certificate does not rely on the solver's own accounting.
+    pub fn finish(
+        &self,
+        v: &[f64],
+        p: &Vector5<f64>,
+        status: SolverStatus,
+        iterations: u32,
+    ) -> ImpulseSolution {
+        let n = self.burns();
+        let mut v = DVector::from_column_slice(v);
+        let residual_before = self.de - &self.b * &v;
+        let correction = self.b.tr_mul(&self.gram_pseudo_inverse(&residual_before));
+        v += correction;
+        let constraint_residual = {
+            let r = self.de - &self.b * &v;
+            let norm = self.de.norm();
+            if norm > 0.0 {
+                r.norm() / norm
+            } else {
+                r.norm()
+            }
+        };
+        let mut worst: f64 = 0.0;
+        for j in 0..n {
+            let bj = self.b.columns(3 * j, 3);
+            worst = worst.max(bj.tr_mul(p).norm());
+        }
+        let p_feasible = if worst > 1.0 { p / worst } else { *p };
+        let sigma = self.velocity_scale;
+        let dv: Vec<[f64; 3]> = (0..n)
+            .map(|j| {
+                let x = Vector3::new(v[3 * j], v[3 * j + 1], v[3 * j + 2]) * sigma;
+                [x.x, x.y, x.z]
+            })
+            .collect();
+        let cost = dv
+            .iter()
+            .map(|d| sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]))
+            .sum();
+        let dual = p_feasible.component_mul(&self.row_scale);
+        ImpulseSolution {
+            dv,
+            cost,
+            lower_bound: sigma * p_feasible.dot(&self.de),
+            dual: [dual[0], dual[1], dual[2], dual[3], dual[4]],
+            constraint_residual,
+            status,
+            iterations,
+        }
+    }
+
+    /// `(B' B'^T)^+ r` on the reachable subspace.
+    fn gram_pseudo_inverse(&self, r: &Vector5<f64>) -> Vector5<f64> {
+        let lmax = self.gram.eigenvalues.amax();
+        let mut out = Vector5::zeros();
+        for k in 0..5 {
+            let l = self.gram.eigenvalues[k];
+            if l > NULL_EIGENVALUE * lmax {
+                let u = self.gram.eigenvectors.column(k);
+                out += u * (u.dot(r) / l);
+            }
+        }
+        out
+    }
+}
+
+/// `B B^T` (5 x 5).
+fn gram_matrix(b: &DMatrix<f64>) -> Matrix5<f64> {
+    let mut m = Matrix5::zeros();
+    for col in b.column_iter() {
+        for i in 0..5 {
+            for k in i..5 {
+                m[(i, k)] += col[i] * col[k];
+            }
+        }
+    }
+    for i in 0..5 {
+        for k in 0..i {
+            m[(i, k)] = m[(k, i)];
+        }
+    }
+    m
+}
