@@ -1,2 +1,210 @@
-//! nsel command line.
-fn main() {}
+//! `nsel`: plan fuel-optimal impulsive maneuvers from the command line.
+//!
+//! Data goes to stdout (or `-o FILE`), diagnostics to stderr. Exit codes: 0 success, 1 infeasible
+//! plan or solver failure, 2 usage, 65 bad scenario data, 66 missing input file, 73 output file
+//! not writable, 74 stdout not writable.
+#![forbid(unsafe_code)]
+
+mod output;
+mod plot;
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand, ValueEnum};
+use nsel_core::plan::Strategy;
+use nsel_core::validation::{linear_map_accuracy, table1_chief, table1_deputy};
+use nsel_scenario::{Scenario, ScenarioError, report};
+
+/// Fuel-optimal N-impulse maneuver planning with nonsingular elements (Anderson & Schaub 2012).
+#[derive(Parser, Debug)]
+#[command(name = "nsel", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Plan and execute a maneuver sequence. Without a scenario, plans the paper's Example 3.
+    Plan(PlanArgs),
+    /// Reproduce Sec II.D (Table 1): accuracy of the linear map and of HCW over 5 orbits.
+    Validate(ValidateArgs),
+}
+
+#[derive(clap::Args, Debug)]
+struct PlanArgs {
+    /// Scenario file (TOML, or JSON with a .json extension); see examples/scenarios/.
+    scenario: Option<PathBuf>,
+    /// Plan one of the paper's examples instead of a file.
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=3), conflicts_with = "scenario")]
+    example: Option<u32>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    format: Format,
+    /// Write the output to FILE instead of stdout.
+    #[arg(short, long, value_name = "FILE")]
+    output: Option<PathBuf>,
+    /// Write SVG figures (burns.svg, errors.svg) into DIR.
+    #[arg(long, value_name = "DIR")]
+    plot: Option<PathBuf>,
+    /// Override the scenario's strategy.
+    #[arg(long, value_enum)]
+    strategy: Option<StrategyArg>,
+}
+
+#[derive(clap::Args, Debug)]
+struct ValidateArgs {
+    /// Output format (table or json).
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    format: Format,
+    /// Write the output to FILE instead of stdout.
+    #[arg(short, long, value_name = "FILE")]
+    output: Option<PathBuf>,
+    /// Orbits of the chief to propagate.
+    #[arg(long, default_value_t = 5.0)]
+    orbits: f64,
+    /// Samples over the span.
+    #[arg(long, default_value_t = 2000)]
+    samples: usize,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+enum Format {
+    /// A readable table.
+    Table,
+    /// The JSON report.
+    Json,
+    /// One row per burn (plan only).
+    Csv,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+enum StrategyArg {
+    /// The paper's: command target - current once per orbit.
+    Feedback,
+    /// Iterate each orbit on the exact trajectory until it ends on the target.
+    Shooting,
+}
+
+/// A failure with its exit code; the message is printed on one line to stderr.
+struct Failure {
+    code: u8,
+    message: String,
+}
+
+impl From<ScenarioError> for Failure {
+    fn from(e: ScenarioError) -> Self {
+        Self {
+            code: if e.is_missing_file() { 66 } else { 65 },
+            message: e.to_string(),
+        }
+    }
+}
+
+fn core_failure(origin: &str, e: nsel_core::Error) -> Failure {
+    use nsel_core::Error as E;
+    let code = match e {
+        E::Infeasible { .. } | E::Solver { .. } | E::ShootingNotConverged { .. } => 1,
+        _ => 65,
+    };
+    Failure {
+        code,
+        message: format!("{origin}: {e}"),
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Plan(args) => run_plan(&args),
+        Command::Validate(args) => run_validate(&args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(f) => {
+            eprintln!("nsel: {}", f.message);
+            ExitCode::from(f.code)
+        }
+    }
+}
+
+fn run_plan(args: &PlanArgs) -> Result<(), Failure> {
+    let (mut scenario, origin) = match (&args.scenario, args.example) {
+        (Some(path), _) => (Scenario::from_path(path)?, path.display().to_string()),
+        (None, k) => {
+            let k = k.unwrap_or(3);
+            if args.example.is_none() {
+                eprintln!(
+                    "nsel: no scenario given: planning the paper's Example 3. Plan your own with `nsel plan SCENARIO.toml` (see examples/scenarios/)."
+                );
+            }
+            let s = Scenario::paper_example(k).map_err(|e| core_failure("example", e))?;
+            (s, format!("example {k}"))
+        }
+    };
+    if let Some(s) = args.strategy {
+        scenario.strategy = match s {
+            StrategyArg::Feedback => Strategy::Feedback,
+            StrategyArg::Shooting => Strategy::Shooting,
+        };
+    }
+    let plan = scenario.plan().map_err(|e| core_failure(&origin, e))?;
+    let text = match args.format {
+        Format::Table => {
+            output::plan_table(&scenario, &plan).map_err(|e| core_failure(&origin, e))?
+        }
+        Format::Json => {
+            report::plan_json(&scenario, &plan).map_err(|e| core_failure(&origin, e))? + "\n"
+        }
+        Format::Csv => output::plan_csv(&plan),
+    };
+    if let Some(dir) = &args.plot {
+        plot::write_figures(dir, &scenario, &plan)
+            .map_err(|message| Failure { code: 73, message })?;
+    }
+    emit(args.output.as_deref(), &text)
+}
+
+fn run_validate(args: &ValidateArgs) -> Result<(), Failure> {
+    let mu = nsel_core::MU_EARTH;
+    let report = linear_map_accuracy(
+        &table1_chief(),
+        &table1_deputy(),
+        args.orbits,
+        args.samples,
+        mu,
+    )
+    .map_err(|e| core_failure("validate", e))?;
+    let text = match args.format {
+        Format::Json => report::validation_json(&report) + "\n",
+        Format::Table => output::validation_table(&report, args.orbits),
+        Format::Csv => {
+            return Err(Failure {
+                code: 2,
+                message: "validate: --format csv is not available; use table or json".into(),
+            });
+        }
+    };
+    emit(args.output.as_deref(), &text)
+}
+
+fn emit(path: Option<&Path>, text: &str) -> Result<(), Failure> {
+    match path {
+        None => {
+            use std::io::Write;
+            match std::io::stdout().lock().write_all(text.as_bytes()) {
+                // A closed pipe (`nsel plan | head`) is the reader's choice, not a failure.
+                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(Failure {
+                    code: 74,
+                    message: format!("stdout: {e}"),
+                }),
+                _ => Ok(()),
+            }
+        }
+        Some(p) => std::fs::write(p, text).map_err(|e| Failure {
+            code: 73,
+            message: format!("{}: cannot write: {e}", p.display()),
+        }),
+    }
+}

@@ -137,6 +137,18 @@ pub enum Error {
         /// Relative distance of the requested change from the reachable set.
         residual: f64,
     },
+    /// The one-orbit shooting iteration did not reach the target within its iteration cap.
+    #[error(
+        "shooting did not converge in {iterations} iterations (residual: a {residual_a_m:.3e} m, other elements {residual_max:.3e}); the change may be too large for one orbit: use more revolutions or the feedback strategy"
+    )]
+    ShootingNotConverged {
+        /// Iterations performed.
+        iterations: usize,
+        /// Remaining semi-major axis error, m.
+        residual_a_m: f64,
+        /// Largest remaining error in xi, eta, zeta, psi.
+        residual_max: f64,
+    },
     /// The conic solver stopped with a status other than solved.
     #[error("the solver stopped with status {status}")]
     Solver {

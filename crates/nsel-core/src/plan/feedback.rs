@@ -5,6 +5,15 @@
 //! the SOCP of Eq (92) is solved. The plan is then flown on the exact two-body trajectory: propagate
 //! to each burn's true longitude (Eq 95) of the orbit actually being flown, rotate dv from the local
 //! frame to inertial, add it, go on. The next revolution starts from the state reached.
+//!
+//! Two strategies share that loop:
+//! * [`Strategy::Feedback`], the paper's: each orbit commands `de = target - current` once. The
+//!   frozen-element model of Eqs (70)-(74) leaves a residual (kilometres in a after Example 3's
+//!   first orbit) that the later orbits remove.
+//! * [`Strategy::Shooting`]: within each orbit, a fixed-point iteration on the commanded change,
+//!   `de_cmd <- de_cmd + (target - achieved)`, flying the plan on the exact trajectory each time,
+//!   until the achieved elements match the target to tolerance. It reaches the target in one orbit
+//!   and, since it hits the exact nonlinear target rather than over-correcting, spends less fuel.
 
 use alloc::vec::Vec;
 use core::f64::consts::PI;
@@ -24,6 +33,38 @@ use crate::{
 /// Most burns (burns per orbit x revolutions) one plan may contain.
 pub const MAX_BURNS: usize = 100_000;
 
+/// How each correction orbit chooses its commanded element change.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Strategy {
+    /// The paper's method: command `target - current` once per orbit (Examples 2 and 3).
+    #[default]
+    Feedback,
+    /// Shooting on the exact trajectory: iterate the command until the orbit ends on the target.
+    Shooting,
+}
+
+/// Stopping rule of the shooting iteration.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ShootingOptions {
+    /// Iteration cap per orbit.
+    pub max_iterations: usize,
+    /// Tolerance on |a_achieved - a_target|, m.
+    pub tol_a: f64,
+    /// Tolerance on the errors in xi, eta, zeta, psi.
+    pub tol_elements: f64,
+}
+
+impl Default for ShootingOptions {
+    /// 25 iterations, 1 mm in a, 1e-12 in the other elements.
+    fn default() -> Self {
+        Self {
+            max_iterations: 25,
+            tol_a: 1e-3,
+            tol_elements: 1e-12,
+        }
+    }
+}
+
 /// Settings of a plan.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PlanConfig {
@@ -35,21 +76,32 @@ pub struct PlanConfig {
     pub mu: f64,
     /// Largest true-longitude step between samples of the element history, rad.
     pub history_step: f64,
+    /// Feedback (the paper's) or shooting.
+    pub strategy: Strategy,
+    /// Stopping rule of the shooting strategy.
+    pub shooting: ShootingOptions,
     /// Clarabel tolerances.
     pub clarabel: ClarabelOptions,
 }
 
 impl PlanConfig {
-    /// A configuration with the given spacing (rad) and revolutions, Earth's mu, history samples
-    /// every 5 deg at most, and default solver tolerances.
+    /// A configuration with the given spacing (rad) and revolutions: Earth's mu, the feedback
+    /// strategy, history samples every 5 deg at most, default tolerances.
     pub fn new(burn_spacing: f64, revolutions: usize) -> Self {
         Self {
             burn_spacing,
             revolutions,
             mu: MU_EARTH,
             history_step: 5.0 * PI / 180.0,
+            strategy: Strategy::Feedback,
+            shooting: ShootingOptions::default(),
             clarabel: ClarabelOptions::default(),
         }
+    }
+
+    /// The same configuration with another strategy.
+    pub fn with_strategy(self, strategy: Strategy) -> Self {
+        Self { strategy, ..self }
     }
 }
 
@@ -60,10 +112,14 @@ pub struct RevolutionReport {
     pub revolution: usize,
     /// Time at the start of the revolution, s.
     pub t_start: f64,
-    /// The commanded element change (a [m], xi, eta, zeta, psi).
+    /// The commanded element change (a [m], xi, eta, zeta, psi) of the solve that was flown.
     pub commanded: [f64; 5],
-    /// The SOCP solution of this revolution.
+    /// The SOCP solution that was flown (for shooting, the final iteration's).
     pub solution: ImpulseSolution,
+    /// Solves performed in this orbit: 1 for feedback, the iteration count for shooting.
+    pub shooting_iterations: usize,
+    /// Error left at the end of the orbit, target - achieved, over (a [m], xi, eta, zeta, psi).
+    pub residual: [f64; 5],
 }
 
 impl RevolutionReport {
@@ -214,7 +270,8 @@ impl Plan {
 /// # Errors
 /// Invalid state, target or settings ([`Error::BurnSpacing`], [`Error::Revolutions`],
 /// [`Error::TooManyBurns`]); [`Error::Infeasible`] if the burns cannot produce the change;
-/// [`Error::Solver`] if a solve fails.
+/// [`Error::Solver`] if a solve fails; [`Error::ShootingNotConverged`] if shooting does not reach
+/// the target within its iteration cap.
 pub fn plan(
     initial: &CartesianState,
     target: &TargetElements,
@@ -223,45 +280,27 @@ pub fn plan(
     validate_config(config)?;
     TargetElements::from_nonsingular(target.a, target.xi, target.eta, target.zeta, target.psi)?;
     let mu = config.mu;
-    let mut state = *initial;
-    let mut t = 0.0;
-    let mut history = Vec::new();
-    let mut burns = Vec::new();
+    let start = initial.to_nonsingular(mu)?;
+    let mut flight = Flight {
+        state: *initial,
+        t: 0.0,
+        longitude: start.lambda,
+        burns: Vec::new(),
+        history: alloc::vec![sample(&start, 0.0)?],
+    };
     let mut revolutions = Vec::with_capacity(config.revolutions);
-    history.push(sample(&state.to_nonsingular(mu)?, t)?);
     for revolution in 0..config.revolutions {
-        let start = state.to_nonsingular(mu)?;
-        let commanded = target.error_from(&start);
-        let b = control_matrix(&start, config.burn_spacing, mu)?;
-        let solution = solve_clarabel(&ImpulseProblem::new(&b, &commanded)?, &config.clarabel)?;
-        let longitudes = burn_longitudes(start.lambda, config.burn_spacing)?;
-        let t_start = t;
-        for (j, (&longitude, dv)) in longitudes.iter().zip(&solution.dv).enumerate() {
-            let current = state.to_nonsingular(mu)?;
-            let (dt, at) = propagate_to_true_longitude(&current, longitude, mu)?;
-            record_between(&current, t, dt, config, &mut history)?;
-            t += dt;
-            let here = CartesianState::from_nonsingular(&at, mu)?;
-            let dv_local = FrameVector::<Hill>::new(dv[0], dv[1], dv[2]);
-            let dv_inertial = HillFrame::of(&here)?.to_inertial(dv_local);
-            state = here.with_impulse(dv_inertial);
-            history.push(sample(&state.to_nonsingular(mu)?, t)?);
-            burns.push(Burn {
-                revolution,
-                index: j + 1,
-                longitude,
-                t,
-                dv_local,
-                dv_inertial,
-            });
-        }
-        revolutions.push(RevolutionReport {
-            revolution,
-            t_start,
-            commanded: commanded.into(),
-            solution,
-        });
+        let (report, next) = correction_orbit(&flight, revolution, target, config)?;
+        flight = next;
+        revolutions.push(report);
     }
+    let Flight {
+        state,
+        t,
+        burns,
+        history,
+        ..
+    } = flight;
     Ok(Plan {
         revolutions,
         burns,
@@ -270,6 +309,100 @@ pub fn plan(
         final_state: state,
         final_time: t,
     })
+}
+
+/// The executed trajectory so far.
+#[derive(Debug, Clone)]
+struct Flight {
+    state: CartesianState,
+    t: f64,
+    /// True longitude of the state, unwrapped so that burn longitudes increase across orbits.
+    longitude: f64,
+    burns: Vec<Burn>,
+    history: Vec<HistorySample>,
+}
+
+/// Plans one orbit from the end of `flight` with the configured strategy and flies it.
+fn correction_orbit(
+    flight: &Flight,
+    revolution: usize,
+    target: &TargetElements,
+    config: &PlanConfig,
+) -> Result<(RevolutionReport, Flight)> {
+    let mu = config.mu;
+    let osculating = flight.state.to_nonsingular(mu)?;
+    let start =
+        osculating.with_lambda(flight.longitude + wrap_pi(osculating.lambda - flight.longitude));
+    let b = control_matrix(&start, config.burn_spacing, mu)?;
+    let longitudes = burn_longitudes(start.lambda, config.burn_spacing)?;
+    let mut commanded = target.error_from(&start);
+    let max_iterations = match config.strategy {
+        Strategy::Feedback => 1,
+        Strategy::Shooting => config.shooting.max_iterations.max(1),
+    };
+    let mut iterations = 0;
+    loop {
+        iterations += 1;
+        let solution = solve_clarabel(&ImpulseProblem::new(&b, &commanded)?, &config.clarabel)?;
+        let flown = fly(flight, revolution, &longitudes, &solution.dv, config)?;
+        let residual = target.error_from(&flown.state.to_nonsingular(mu)?);
+        let converged = residual[0].abs() < config.shooting.tol_a
+            && residual.rows(1, 4).amax() < config.shooting.tol_elements;
+        if config.strategy == Strategy::Feedback || converged {
+            let report = RevolutionReport {
+                revolution,
+                t_start: flight.t,
+                commanded: commanded.into(),
+                solution,
+                shooting_iterations: iterations,
+                residual: residual.into(),
+            };
+            return Ok((report, flown));
+        }
+        if iterations >= max_iterations {
+            return Err(Error::ShootingNotConverged {
+                iterations,
+                residual_a_m: residual[0].abs(),
+                residual_max: residual.rows(1, 4).amax(),
+            });
+        }
+        commanded += residual;
+    }
+}
+
+/// Flies burns `dv` (local frame) at true longitudes `longitudes` from the end of `flight`, on the
+/// exact two-body trajectory, recording burns and element history.
+fn fly(
+    flight: &Flight,
+    revolution: usize,
+    longitudes: &[f64],
+    dv: &[[f64; 3]],
+    config: &PlanConfig,
+) -> Result<Flight> {
+    let mu = config.mu;
+    let mut out = flight.clone();
+    for (j, (&longitude, dv)) in longitudes.iter().zip(dv).enumerate() {
+        let current = out.state.to_nonsingular(mu)?;
+        let (dt, at) = propagate_to_true_longitude(&current, longitude, mu)?;
+        record_between(&current, out.t, dt, config, &mut out.history)?;
+        out.t += dt;
+        let here = CartesianState::from_nonsingular(&at, mu)?;
+        let dv_local = FrameVector::<Hill>::new(dv[0], dv[1], dv[2]);
+        let dv_inertial = HillFrame::of(&here)?.to_inertial(dv_local);
+        out.state = here.with_impulse(dv_inertial);
+        out.history
+            .push(sample(&out.state.to_nonsingular(mu)?, out.t)?);
+        out.burns.push(Burn {
+            revolution,
+            index: j + 1,
+            longitude,
+            t: out.t,
+            dv_local,
+            dv_inertial,
+        });
+        out.longitude = longitude;
+    }
+    Ok(out)
 }
 
 fn validate_config(config: &PlanConfig) -> Result<()> {
@@ -286,6 +419,8 @@ fn validate_config(config: &PlanConfig) -> Result<()> {
         });
     }
     require_finite("history_step", config.history_step)?;
+    require_finite("shooting tol_a", config.shooting.tol_a)?;
+    require_finite("shooting tol_elements", config.shooting.tol_elements)?;
     if config.history_step <= 0.0 {
         return Err(Error::OutOfDomain {
             field: "history_step",

@@ -21,6 +21,9 @@ pub use control::{burn_count, burn_longitudes, control_matrix};
 pub use problem::{Cone, ConicProgram, ImpulseProblem, ImpulseSolution};
 
 #[cfg(feature = "clarabel")]
-pub use feedback::{Burn, ElementErrors, HistorySample, Plan, PlanConfig, RevolutionReport, plan};
+pub use feedback::{
+    Burn, ElementErrors, HistorySample, Plan, PlanConfig, RevolutionReport, ShootingOptions,
+    Strategy, plan,
+};
 #[cfg(feature = "clarabel")]
 pub use target::TargetElements;

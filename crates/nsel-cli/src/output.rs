@@ -1,0 +1,150 @@
+//! Table and CSV renderings of a plan, and the table of `nsel validate`.
+
+use std::fmt::Write;
+
+use nsel_core::Result;
+use nsel_core::plan::{Plan, burn_count};
+use nsel_core::validation::AccuracyReport;
+use nsel_scenario::Scenario;
+use nsel_scenario::report::strategy_name;
+
+/// Burns smaller than this fraction of the total are left out of the table (not of JSON or CSV).
+const NEGLIGIBLE: f64 = 1e-6;
+
+/// The readable table of a plan.
+pub fn plan_table(scenario: &Scenario, plan: &Plan) -> Result<String> {
+    let mut s = String::new();
+    let n = burn_count(scenario.burn_spacing)?;
+    let name = scenario.name.as_deref().unwrap_or("scenario");
+    let _ = writeln!(
+        s,
+        "{name}: {} strategy, {n} burns per orbit ({:.4} deg apart), {} correction orbit(s)\n",
+        strategy_name(scenario.strategy),
+        scenario.burn_spacing.to_degrees(),
+        plan.revolutions.len()
+    );
+    let _ = writeln!(
+        s,
+        "{:>4}  {:>16}  {:>18}  {:>10}  {:>8}  {:>10}  {:>8}",
+        "rev", "dv (m/s)", "lower bound (m/s)", "gap (m/s)", "status", "iterations", "solves"
+    );
+    for r in &plan.revolutions {
+        let _ = writeln!(
+            s,
+            "{:>4}  {:>16.9}  {:>18.9}  {:>10.2e}  {:>8}  {:>10}  {:>8}",
+            r.revolution,
+            r.cost(),
+            r.lower_bound(),
+            r.solution.gap(),
+            r.status().as_str(),
+            r.solution.iterations,
+            r.shooting_iterations
+        );
+    }
+    let total = plan.total_dv();
+    let _ = writeln!(
+        s,
+        "\ntotal dv: {total:.9} m/s (certified lower bound {:.9} m/s)\n",
+        plan.total_lower_bound()
+    );
+    let threshold = NEGLIGIBLE * total;
+    let shown: Vec<_> = plan
+        .burns
+        .iter()
+        .filter(|b| b.magnitude() > threshold)
+        .collect();
+    let _ = writeln!(
+        s,
+        "{:>4}  {:>4}  {:>15}  {:>12}  {:>13}  {:>13}  {:>13}  {:>12}",
+        "rev",
+        "j",
+        "longitude (deg)",
+        "t (s)",
+        "dv_r (m/s)",
+        "dv_i (m/s)",
+        "dv_c (m/s)",
+        "|dv| (m/s)"
+    );
+    for b in &shown {
+        let [r, i, c] = b.dv_local.to_array();
+        let _ = writeln!(
+            s,
+            "{:>4}  {:>4}  {:>15.3}  {:>12.3}  {:>13.6}  {:>13.6}  {:>13.6}  {:>12.6}",
+            b.revolution,
+            b.index,
+            b.longitude.to_degrees(),
+            b.t,
+            r,
+            i,
+            c,
+            b.magnitude()
+        );
+    }
+    let hidden = plan.burns.len() - shown.len();
+    if hidden > 0 {
+        let _ = writeln!(
+            s,
+            "({hidden} of {} burns below {threshold:.1e} m/s not shown)",
+            plan.burns.len()
+        );
+    }
+    let e = plan.final_error()?;
+    let _ = writeln!(
+        s,
+        "\nfinal error (achieved - target): a {:.3e} m, e {:.3e}, i {:.3e} deg, raan {:.3e} deg, argp {:.3e} deg",
+        e.a,
+        e.e,
+        e.i.to_degrees(),
+        e.raan.to_degrees(),
+        e.argp.to_degrees()
+    );
+    Ok(s)
+}
+
+/// One CSV row per burn, with units in the header.
+pub fn plan_csv(plan: &Plan) -> String {
+    let mut s = String::from(
+        "revolution,index,longitude (deg),t (s),dv_r (m/s),dv_i (m/s),dv_c (m/s),dv_x (m/s),dv_y (m/s),dv_z (m/s),magnitude (m/s)\n",
+    );
+    for b in &plan.burns {
+        let [r, i, c] = b.dv_local.to_array();
+        let [x, y, z] = b.dv_inertial.to_array();
+        let _ = writeln!(
+            s,
+            "{},{},{},{},{r},{i},{c},{x},{y},{z},{}",
+            b.revolution,
+            b.index,
+            b.longitude.to_degrees(),
+            b.t,
+            b.magnitude()
+        );
+    }
+    s
+}
+
+/// The table of the Sec II.D validation.
+pub fn validation_table(report: &AccuracyReport, orbits: f64) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "Linear map (Eq 35) and HCW (Eq 36) against exact relative motion, Table 1, {orbits} orbits\n"
+    );
+    let _ = writeln!(
+        s,
+        "{:<12}  {:>24}  {:>26}",
+        "model", "max position error (m)", "max velocity error (m/s)"
+    );
+    for (name, m) in [
+        ("linear map", &report.linear_map_max),
+        ("HCW", &report.hcw_max),
+    ] {
+        let _ = writeln!(
+            s,
+            "{name:<12}  {:>24.4e}  {:>26.4e}",
+            m.position_m, m.velocity_m_s
+        );
+    }
+    let ratio = report.hcw_max.position_m / report.linear_map_max.position_m;
+    let _ = writeln!(s, "\nHCW / linear map, position: {ratio:.0}x");
+    s
+}

@@ -1,0 +1,430 @@
+//! The real `nsel` binary: outputs, exit codes, and at least 20 bad scenarios.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn nsel(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_nsel"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("nsel-cli-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+const GOOD: &str = r#"
+name = "good"
+[initial]
+a_km = 42164.0
+e = 0.2
+i_deg = 10.0
+raan_deg = 0.0
+argp_deg = 0.0
+f_deg = 0.0
+[target]
+a_km = 42164.1
+e = 0.21
+i_deg = 10.1
+raan_deg = 0.1
+argp_deg = 0.1
+[plan]
+burn_spacing_deg = 30.0
+revolutions = 2
+"#;
+
+#[test]
+fn default_plan_is_example_3_with_a_hint() {
+    let o = nsel(&["plan"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    assert!(
+        out.contains("paper-example-3") && out.contains("total dv: 16.828"),
+        "{out}"
+    );
+    assert!(out.contains("dv_r (m/s)") && out.contains("lower bound (m/s)"));
+    assert!(stderr(&o).contains("nsel plan SCENARIO.toml"));
+}
+
+#[test]
+fn json_report_has_the_documented_keys() {
+    let o = nsel(&["plan", "--example", "2", "--format", "json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let total = v["total_dv_m_s"].as_f64().unwrap();
+    assert!((total - 15.451_260_835_751).abs() < 1e-8, "{total}");
+    let revs = v["revolutions"].as_array().unwrap();
+    assert_eq!(revs.len(), 3);
+    for key in ["dv_m_s", "lower_bound_m_s", "status", "iterations"] {
+        assert!(revs[0].get(key).is_some(), "{key}");
+    }
+    let burns = v["burns"].as_array().unwrap();
+    assert_eq!(burns.len(), 36);
+    for key in [
+        "revolution",
+        "index",
+        "longitude_deg",
+        "t_s",
+        "dv_rtn_m_s",
+        "dv_eci_m_s",
+        "magnitude_m_s",
+    ] {
+        assert!(burns[0].get(key).is_some(), "{key}");
+    }
+    for key in ["a_m", "e", "i_deg", "raan_deg", "argp_deg"] {
+        assert!(
+            v["final_error"][key].as_f64().unwrap().abs() < 1e-3,
+            "{key}"
+        );
+    }
+    let sum: f64 = burns
+        .iter()
+        .map(|b| b["magnitude_m_s"].as_f64().unwrap())
+        .sum();
+    assert!((sum - total).abs() < 1e-9 * total);
+}
+
+#[test]
+fn scenario_files_csv_output_file_and_plots() {
+    let file = repo().join("examples/scenarios/example3-general.toml");
+    let out_file = scratch("plan.csv");
+    let plots = scratch("plots");
+    let o = nsel(&[
+        "plan",
+        file.to_str().unwrap(),
+        "--format",
+        "csv",
+        "-o",
+        out_file.to_str().unwrap(),
+        "--plot",
+        plots.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).is_empty());
+    let csv = std::fs::read_to_string(&out_file).unwrap();
+    let mut lines = csv.lines();
+    assert!(lines.next().unwrap().contains("dv_r (m/s)"));
+    assert_eq!(lines.count(), 216);
+    for svg in ["burns.svg", "errors.svg"] {
+        let text = std::fs::read_to_string(plots.join(svg)).unwrap();
+        assert!(
+            text.starts_with("<svg") && text.contains("polyline") | text.contains("<line"),
+            "{svg}"
+        );
+    }
+    for f in [
+        "example1-inclination.toml",
+        "example2-circularize.toml",
+        "geo-station-keeping.toml",
+    ] {
+        let o = nsel(&[
+            "plan",
+            repo().join("examples/scenarios").join(f).to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{f}: {}", stderr(&o));
+    }
+    let json = scratch("good.json");
+    std::fs::write(&json, r#"{"initial": {"a_km": 42164.0, "e": 0.01, "i_deg": 0.001, "raan_deg": 0, "argp_deg": 0, "f_deg": 0},
+        "target": {"a_km": 42164.1, "e": 0.0, "i_deg": 0.001, "raan_deg": 0, "argp_deg": 0},
+        "plan": {"burn_spacing_deg": 30, "revolutions": 1, "strategy": "shooting"}}"#).unwrap();
+    let o = nsel(&["plan", json.to_str().unwrap(), "--format", "json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert!((v["total_dv_m_s"].as_f64().unwrap() - 15.3544).abs() < 1e-3);
+}
+
+#[test]
+fn strategy_flag_overrides_the_file() {
+    let o = nsel(&[
+        "plan",
+        "--example",
+        "2",
+        "--strategy",
+        "shooting",
+        "--format",
+        "json",
+    ]);
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["strategy"], "shooting");
+    assert!(v["revolutions"][0]["shooting_iterations"].as_u64().unwrap() >= 2);
+}
+
+#[test]
+fn validate_reproduces_table_1() {
+    let o = nsel(&["validate", "--format", "json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let lin = v["linear_map"]["max_position_error_m"].as_f64().unwrap();
+    let hcw = v["hcw"]["max_position_error_m"].as_f64().unwrap();
+    assert!(lin < 0.03 && hcw > 100.0 * lin, "{lin} {hcw}");
+    assert!(v["linear_map"]["max_velocity_error_m_s"].as_f64().unwrap() < 1e-5);
+    assert!(v["hcw"]["max_velocity_error_m_s"].as_f64().is_some());
+    let t = nsel(&["validate"]);
+    assert!(stdout(&t).contains("max position error (m)"));
+}
+
+#[test]
+fn usage_errors_exit_2() {
+    for args in [
+        &["plan", "--format", "xml"][..],
+        &["plan", "--example", "4"],
+        &["frobnicate"],
+        &["plan", "a.toml", "--example", "1"],
+    ] {
+        let o = nsel(args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+    }
+}
+
+/// Each bad scenario: (label, file content or None for a missing file, exit code, text the message
+/// must contain).
+#[test]
+fn bad_scenarios_give_one_line_and_a_distinct_code() {
+    let replace = |from: &str, to: &str| GOOD.replace(from, to);
+    let cases: Vec<(&str, Option<String>, i32, &str)> = vec![
+        ("missing-file", None, 66, "cannot read"),
+        ("syntax", Some("[initial\na_km = 1".into()), 65, "TOML"),
+        (
+            "unknown-top-key",
+            Some(format!("colour = 3\n{GOOD}")),
+            65,
+            "colour",
+        ),
+        (
+            "unknown-initial-key",
+            Some(replace(
+                "a_km = 42164.0\ne = 0.2",
+                "a_kmm = 42164.0\ne = 0.2",
+            )),
+            65,
+            "a_kmm",
+        ),
+        (
+            "missing-initial",
+            Some(
+                GOOD.split("[target]")
+                    .nth(1)
+                    .map(|s| format!("[target]{s}"))
+                    .unwrap(),
+            ),
+            65,
+            "initial",
+        ),
+        (
+            "missing-initial-e",
+            Some(replace("e = 0.2\n", "")),
+            65,
+            "initial.e",
+        ),
+        (
+            "classical-and-cartesian",
+            Some(replace(
+                "f_deg = 0.0",
+                "f_deg = 0.0\nr_km = [42164.0, 0, 0]",
+            )),
+            65,
+            "not both",
+        ),
+        (
+            "cartesian-without-v",
+            Some(replace(
+                "a_km = 42164.0\ne = 0.2\ni_deg = 10.0\nraan_deg = 0.0\nargp_deg = 0.0\nf_deg = 0.0",
+                "r_km = [42164.0, 0, 0]",
+            )),
+            65,
+            "initial.v_km_s",
+        ),
+        (
+            "hyperbolic",
+            Some(replace(
+                "a_km = 42164.0\ne = 0.2\ni_deg = 10.0\nraan_deg = 0.0\nargp_deg = 0.0\nf_deg = 0.0",
+                "r_km = [42164.0, 0, 0]\nv_km_s = [0, 9.0, 0]",
+            )),
+            65,
+            "energy",
+        ),
+        (
+            "e-one",
+            Some(replace("e = 0.2", "e = 1.0")),
+            65,
+            "initial.e",
+        ),
+        (
+            "a-negative",
+            Some(replace("a_km = 42164.0\n", "a_km = -42164.0\n")),
+            65,
+            "initial.a_km",
+        ),
+        (
+            "i-180",
+            Some(replace("i_deg = 10.0", "i_deg = 180.0")),
+            65,
+            "initial.i_deg",
+        ),
+        (
+            "missing-target",
+            Some(
+                GOOD.replace("[target]", "[dropped]")
+                    .split("[dropped]")
+                    .next()
+                    .unwrap()
+                    .to_string()
+                    + "[plan]\nburn_spacing_deg = 30.0\nrevolutions = 2\n",
+            ),
+            65,
+            "target",
+        ),
+        (
+            "target-and-change",
+            Some(format!("{GOOD}\n[change]\nda_km = 1.0\n")),
+            65,
+            "not both",
+        ),
+        (
+            "target-e",
+            Some(replace("e = 0.21", "e = 1.5")),
+            65,
+            "target.e",
+        ),
+        (
+            "target-f",
+            Some(replace("argp_deg = 0.1", "argp_deg = 0.1\nf_deg = 3.0")),
+            65,
+            "f_deg",
+        ),
+        (
+            "missing-plan",
+            Some(GOOD.split("[plan]").next().unwrap().to_string()),
+            65,
+            "plan",
+        ),
+        (
+            "spacing-7",
+            Some(replace("burn_spacing_deg = 30.0", "burn_spacing_deg = 7.0")),
+            65,
+            "plan.burn_spacing_deg",
+        ),
+        (
+            "spacing-0",
+            Some(replace("burn_spacing_deg = 30.0", "burn_spacing_deg = 0.0")),
+            65,
+            "plan.burn_spacing_deg",
+        ),
+        (
+            "revolutions-0",
+            Some(replace("revolutions = 2", "revolutions = 0")),
+            65,
+            "plan.revolutions",
+        ),
+        (
+            "revolutions-float",
+            Some(replace("revolutions = 2", "revolutions = 2.5")),
+            65,
+            "revolutions",
+        ),
+        (
+            "too-many-burns",
+            Some(replace(
+                "burn_spacing_deg = 30.0\nrevolutions = 2",
+                "burn_spacing_deg = 0.01\nrevolutions = 10",
+            )),
+            65,
+            "cap",
+        ),
+        (
+            "strategy",
+            Some(replace(
+                "revolutions = 2",
+                "revolutions = 2\nstrategy = \"magic\"",
+            )),
+            65,
+            "plan.strategy",
+        ),
+        (
+            "string-number",
+            Some(replace("e = 0.2\n", "e = \"0.2\"\n")),
+            65,
+            "expected f64",
+        ),
+        ("nan", Some(replace("e = 0.21", "e = nan")), 65, "target.e"),
+        (
+            "mu-negative",
+            Some(format!("mu_km3_s2 = -1.0\n{GOOD}")),
+            65,
+            "mu_km3_s2",
+        ),
+        (
+            "mixed-target",
+            Some(replace("argp_deg = 0.1", "argp_deg = 0.1\nxi = 0.0")),
+            65,
+            "not both",
+        ),
+        ("empty", Some(String::new()), 65, "initial"),
+        (
+            "infeasible",
+            Some(replace(
+                "burn_spacing_deg = 30.0",
+                "burn_spacing_deg = 360.0",
+            )),
+            1,
+            "cannot be reached",
+        ),
+        (
+            "change-invalid",
+            Some(
+                GOOD.split("[target]").next().unwrap().to_string()
+                    + "[change]\nde = 0.9\n[plan]\nburn_spacing_deg = 30.0\nrevolutions = 1\n",
+            ),
+            65,
+            "change",
+        ),
+    ];
+    assert!(cases.len() >= 20);
+    for (label, content, code, needle) in cases {
+        let path = scratch(&format!("{label}.toml"));
+        match &content {
+            Some(c) => std::fs::write(&path, c).unwrap(),
+            None => {
+                let _ = std::fs::remove_file(&path);
+            }
+        }
+        let o = nsel(&["plan", path.to_str().unwrap()]);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(code), "{label}: {err}");
+        assert!(!err.contains("panicked"), "{label}: {err}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{label}: {err}");
+        assert!(
+            err.contains(path.file_name().unwrap().to_str().unwrap()),
+            "{label}: {err}"
+        );
+        assert!(
+            err.contains(needle),
+            "{label}: expected {needle:?} in {err}"
+        );
+    }
+    // JSON with an unknown key.
+    let path = scratch("bad.json");
+    std::fs::write(
+        &path,
+        r#"{"initial": {"a_km": 42164.0, "eccentricity": 0.1}}"#,
+    )
+    .unwrap();
+    let o = nsel(&["plan", path.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(65));
+    assert!(stderr(&o).contains("eccentricity"));
+}

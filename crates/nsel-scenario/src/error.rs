@@ -1,0 +1,70 @@
+use std::fmt;
+use std::path::PathBuf;
+
+/// What is wrong with a scenario. Every variant names the file (or `<string>`), and where it
+/// applies the key and the problem.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum ScenarioError {
+    /// The file does not exist or cannot be read.
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The operating system's message.
+        message: String,
+        /// Whether the file is missing (as opposed to unreadable).
+        not_found: bool,
+    },
+    /// The text is not valid TOML / JSON, or a key is unknown or of the wrong type.
+    Syntax {
+        /// The file.
+        path: PathBuf,
+        /// The parser's message (it names the key and the position).
+        message: String,
+    },
+    /// A required key is absent, or keys that exclude each other are both given.
+    Key {
+        /// The file.
+        path: PathBuf,
+        /// The key, as `table.key`.
+        key: String,
+        /// The problem.
+        problem: String,
+    },
+    /// A value outside the domain (negative a, e >= 1, a spacing that does not divide 360 deg ...).
+    Value {
+        /// The file.
+        path: PathBuf,
+        /// The key, as `table.key`.
+        key: String,
+        /// The problem.
+        problem: String,
+    },
+}
+
+impl ScenarioError {
+    /// Whether the error is a missing or unreadable file (the CLI's exit code 66).
+    pub fn is_missing_file(&self) -> bool {
+        matches!(self, Self::Io { .. })
+    }
+}
+
+impl fmt::Display for ScenarioError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Io { path, message, .. } => {
+                write!(f, "{}: cannot read the file: {message}", path.display())
+            }
+            Self::Syntax { path, message } => {
+                // Parser messages span lines; keep the report on one line.
+                let one_line = message.split_whitespace().collect::<Vec<_>>().join(" ");
+                write!(f, "{}: {one_line}", path.display())
+            }
+            Self::Key { path, key, problem } | Self::Value { path, key, problem } => {
+                write!(f, "{}: {key}: {problem}", path.display())
+            }
+        }
+    }
+}
+
+impl std::error::Error for ScenarioError {}

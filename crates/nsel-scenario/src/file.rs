@@ -1,0 +1,60 @@
+//! The on-disk structure of a scenario: every key optional here, so that missing keys are reported
+//! by name (`initial.e`) rather than by the parser; unknown keys are rejected by the parser.
+
+use serde::Deserialize;
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct ScenarioFile {
+    pub name: Option<String>,
+    pub mu_km3_s2: Option<f64>,
+    pub initial: Option<InitialTable>,
+    pub target: Option<TargetTable>,
+    pub change: Option<ChangeTable>,
+    pub plan: Option<PlanTable>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct InitialTable {
+    pub a_km: Option<f64>,
+    pub e: Option<f64>,
+    pub i_deg: Option<f64>,
+    pub raan_deg: Option<f64>,
+    pub argp_deg: Option<f64>,
+    pub f_deg: Option<f64>,
+    pub r_km: Option<[f64; 3]>,
+    pub v_km_s: Option<[f64; 3]>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct TargetTable {
+    pub a_km: Option<f64>,
+    pub e: Option<f64>,
+    pub i_deg: Option<f64>,
+    pub raan_deg: Option<f64>,
+    pub argp_deg: Option<f64>,
+    pub xi: Option<f64>,
+    pub eta: Option<f64>,
+    pub zeta: Option<f64>,
+    pub psi: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct ChangeTable {
+    pub da_km: Option<f64>,
+    pub de: Option<f64>,
+    pub di_deg: Option<f64>,
+    pub draan_deg: Option<f64>,
+    pub dargp_deg: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct PlanTable {
+    pub burn_spacing_deg: Option<f64>,
+    pub revolutions: Option<i64>,
+    pub strategy: Option<String>,
+}

@@ -1,0 +1,15 @@
+//! Scenario files and plan reports of nsel, shared by the `nsel` command line and the Python
+//! bindings so both read the same files and write the same JSON.
+//!
+//! A scenario file is TOML (or JSON with the same structure; chosen by the `.json` extension) with
+//! units in the keys. See `examples/scenarios/` and the README for the format.
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
+mod error;
+mod file;
+pub mod report;
+mod scenario;
+
+pub use error::ScenarioError;
+pub use scenario::{Initial, Scenario};

@@ -1,0 +1,245 @@
+//! The JSON report of a plan: the schema the CLI prints with `--format json` and the Python
+//! `Plan.to_dict()` returns. Units are in the key names.
+
+use nsel_core::plan::{Plan, Strategy};
+use nsel_core::validation::AccuracyReport;
+use serde::Serialize;
+
+use crate::Scenario;
+
+const DEG: f64 = 180.0 / std::f64::consts::PI;
+
+/// The whole report.
+#[derive(Debug, Serialize)]
+pub struct PlanReport {
+    /// Scenario name, if any.
+    pub name: Option<String>,
+    /// "feedback" or "shooting".
+    pub strategy: &'static str,
+    /// Gravitational parameter, km^3/s^2.
+    pub mu_km3_s2: f64,
+    /// Burn spacing, deg.
+    pub burn_spacing_deg: f64,
+    /// Burns per correction orbit.
+    pub burns_per_revolution: usize,
+    /// Total velocity change, m/s.
+    pub total_dv_m_s: f64,
+    /// Sum of the certified per-orbit lower bounds, m/s.
+    pub total_lower_bound_m_s: f64,
+    /// One entry per correction orbit.
+    pub revolutions: Vec<RevolutionJson>,
+    /// Every burn, in order.
+    pub burns: Vec<BurnJson>,
+    /// Final classical errors, achieved - target.
+    pub final_error: FinalErrorJson,
+    /// Final nonsingular errors, achieved - target.
+    pub final_error_nonsingular: NonsingularErrorJson,
+    /// The state after the last burn.
+    pub final_state: StateJson,
+    /// Osculating classical elements along the trajectory.
+    pub history: Vec<HistoryJson>,
+}
+
+/// One correction orbit.
+#[derive(Debug, Serialize)]
+pub struct RevolutionJson {
+    /// Orbit number, from 0.
+    pub revolution: usize,
+    /// Cost of the orbit, m/s.
+    pub dv_m_s: f64,
+    /// Certified lower bound on the orbit's optimal cost, m/s.
+    pub lower_bound_m_s: f64,
+    /// Duality gap, m/s.
+    pub gap_m_s: f64,
+    /// Solver status.
+    pub status: &'static str,
+    /// Solver iterations (of the final solve).
+    pub iterations: u32,
+    /// Solves in this orbit (1 for feedback).
+    pub shooting_iterations: usize,
+    /// Error left at the end of the orbit, target - achieved, (a [m], xi, eta, zeta, psi).
+    pub residual: [f64; 5],
+}
+
+/// One burn.
+#[derive(Debug, Serialize)]
+pub struct BurnJson {
+    /// Orbit number, from 0.
+    pub revolution: usize,
+    /// Burn number within the orbit, from 1.
+    pub index: usize,
+    /// Planned true longitude, deg (not wrapped).
+    pub longitude_deg: f64,
+    /// Time since the start, s.
+    pub t_s: f64,
+    /// dv in the local radial / in-track / cross-track frame, m/s.
+    pub dv_rtn_m_s: [f64; 3],
+    /// dv in the inertial frame, m/s.
+    pub dv_eci_m_s: [f64; 3],
+    /// |dv|, m/s.
+    pub magnitude_m_s: f64,
+}
+
+/// Final classical errors.
+#[derive(Debug, Serialize)]
+pub struct FinalErrorJson {
+    /// m
+    pub a_m: f64,
+    /// eccentricity
+    pub e: f64,
+    /// deg
+    pub i_deg: f64,
+    /// deg
+    pub raan_deg: f64,
+    /// deg
+    pub argp_deg: f64,
+}
+
+/// Final nonsingular errors.
+#[derive(Debug, Serialize)]
+pub struct NonsingularErrorJson {
+    /// m
+    pub a_m: f64,
+    /// xi
+    pub xi: f64,
+    /// eta
+    pub eta: f64,
+    /// zeta
+    pub zeta: f64,
+    /// psi
+    pub psi: f64,
+}
+
+/// An inertial state.
+#[derive(Debug, Serialize)]
+pub struct StateJson {
+    /// Position, m.
+    pub r_m: [f64; 3],
+    /// Velocity, m/s.
+    pub v_m_s: [f64; 3],
+}
+
+/// One history sample.
+#[derive(Debug, Serialize)]
+pub struct HistoryJson {
+    /// Time since the start, s.
+    pub t_s: f64,
+    /// m
+    pub a_m: f64,
+    /// eccentricity
+    pub e: f64,
+    /// deg
+    pub i_deg: f64,
+    /// deg
+    pub raan_deg: f64,
+    /// deg
+    pub argp_deg: f64,
+    /// deg
+    pub f_deg: f64,
+}
+
+/// The name of a strategy in files and reports.
+pub fn strategy_name(s: Strategy) -> &'static str {
+    match s {
+        Strategy::Feedback => "feedback",
+        Strategy::Shooting => "shooting",
+    }
+}
+
+/// Builds the report of `plan`, planned from `scenario`.
+///
+/// # Errors
+/// Only for an invalid target (impossible for a validated scenario).
+pub fn plan_report(scenario: &Scenario, plan: &Plan) -> nsel_core::Result<PlanReport> {
+    let err = plan.final_error()?;
+    let ns = plan.final_error_nonsingular();
+    Ok(PlanReport {
+        name: scenario.name.clone(),
+        strategy: strategy_name(scenario.strategy),
+        mu_km3_s2: scenario.mu * 1e-9,
+        burn_spacing_deg: scenario.burn_spacing * DEG,
+        burns_per_revolution: nsel_core::plan::burn_count(scenario.burn_spacing)?,
+        total_dv_m_s: plan.total_dv(),
+        total_lower_bound_m_s: plan.total_lower_bound(),
+        revolutions: plan
+            .revolutions
+            .iter()
+            .map(|r| RevolutionJson {
+                revolution: r.revolution,
+                dv_m_s: r.cost(),
+                lower_bound_m_s: r.lower_bound(),
+                gap_m_s: r.solution.gap(),
+                status: r.status().as_str(),
+                iterations: r.solution.iterations,
+                shooting_iterations: r.shooting_iterations,
+                residual: r.residual,
+            })
+            .collect(),
+        burns: plan
+            .burns
+            .iter()
+            .map(|b| BurnJson {
+                revolution: b.revolution,
+                index: b.index,
+                longitude_deg: b.longitude * DEG,
+                t_s: b.t,
+                dv_rtn_m_s: b.dv_local.to_array(),
+                dv_eci_m_s: b.dv_inertial.to_array(),
+                magnitude_m_s: b.magnitude(),
+            })
+            .collect(),
+        final_error: FinalErrorJson {
+            a_m: err.a,
+            e: err.e,
+            i_deg: err.i * DEG,
+            raan_deg: err.raan * DEG,
+            argp_deg: err.argp * DEG,
+        },
+        final_error_nonsingular: NonsingularErrorJson {
+            a_m: ns[0],
+            xi: ns[1],
+            eta: ns[2],
+            zeta: ns[3],
+            psi: ns[4],
+        },
+        final_state: StateJson {
+            r_m: plan.final_state.r.into(),
+            v_m_s: plan.final_state.v.into(),
+        },
+        history: plan
+            .history
+            .iter()
+            .map(|h| HistoryJson {
+                t_s: h.t,
+                a_m: h.classical.a,
+                e: h.classical.e,
+                i_deg: h.classical.i * DEG,
+                raan_deg: h.classical.raan * DEG,
+                argp_deg: h.classical.argp * DEG,
+                f_deg: h.classical.f * DEG,
+            })
+            .collect(),
+    })
+}
+
+/// The report as pretty-printed JSON.
+///
+/// # Errors
+/// As [`plan_report`].
+pub fn plan_json(scenario: &Scenario, plan: &Plan) -> nsel_core::Result<String> {
+    let report = plan_report(scenario, plan)?;
+    Ok(
+        serde_json::to_string_pretty(&report)
+            .expect("a report of finite numbers always serialises"),
+    )
+}
+
+/// The JSON of the Sec II.D validation (`nsel validate --format json`).
+pub fn validation_json(report: &AccuracyReport) -> String {
+    let model = |m: &nsel_core::validation::ModelError| serde_json::json!({ "max_position_error_m": m.position_m, "max_velocity_error_m_s": m.velocity_m_s });
+    let value = serde_json::json!({
+        "linear_map": model(&report.linear_map_max),
+        "hcw": model(&report.hcw_max),
+    });
+    serde_json::to_string_pretty(&value).expect("finite numbers always serialise")
+}
