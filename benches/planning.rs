@@ -1,2 +1,72 @@
-//! Planning benchmarks.
-fn main() {}
+//! Planning time on the paper's Example 3 orbit, swept over the number of burns per orbit N:
+//! building B, the single-orbit solve with each back end, and the full 3-revolution feedback with
+//! exact execution. Run with `cargo bench -p nsel --bench planning`.
+
+use std::f64::consts::PI;
+use std::hint::black_box;
+
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use nalgebra::{DMatrix, Vector5};
+use nsel::plan::clarabel_backend::{ClarabelOptions, solve_clarabel};
+use nsel::plan::examples::paper_example;
+use nsel::plan::{ImpulseProblem, PlanConfig, control_matrix, plan};
+use nsel::{CartesianState, MU_EARTH, NonsingularElements};
+
+/// Burns per orbit and their spacing in degrees.
+const SWEEP: [(usize, f64); 5] = [(12, 30.0), (36, 10.0), (72, 5.0), (360, 1.0), (3600, 0.1)];
+
+/// Example 3's first orbit: the start elements and the commanded change.
+fn first_orbit() -> (NonsingularElements, Vector5<f64>) {
+    let s = paper_example(3).unwrap();
+    let n0 = s.initial.to_nonsingular().unwrap();
+    (n0, s.target_elements().unwrap().error_from(&n0))
+}
+
+fn first_orbit_matrix(spacing_deg: f64) -> (DMatrix<f64>, Vector5<f64>) {
+    let (n0, de) = first_orbit();
+    (control_matrix(&n0, spacing_deg * PI / 180.0, MU_EARTH).unwrap(), de)
+}
+
+fn bench_control_matrix(c: &mut Criterion) {
+    let mut g = c.benchmark_group("control_matrix");
+    let (n0, _) = first_orbit();
+    for (n, spacing) in SWEEP {
+        g.bench_with_input(BenchmarkId::from_parameter(n), &spacing, |b, &s| {
+            b.iter(|| control_matrix(black_box(&n0), s * PI / 180.0, MU_EARTH).unwrap())
+        });
+    }
+    g.finish();
+}
+
+fn bench_solve_clarabel(c: &mut Criterion) {
+    let mut g = c.benchmark_group("solve_clarabel");
+    g.sample_size(20);
+    for (n, spacing) in SWEEP {
+        let (b, de) = first_orbit_matrix(spacing);
+        g.bench_with_input(BenchmarkId::from_parameter(n), &(b, de), |bench, (b, de)| {
+            bench.iter(|| {
+                let p = ImpulseProblem::new(black_box(b), black_box(de)).unwrap();
+                solve_clarabel(&p, &ClarabelOptions::default()).unwrap()
+            })
+        });
+    }
+    g.finish();
+}
+
+fn bench_feedback(c: &mut Criterion) {
+    let mut g = c.benchmark_group("feedback_3_revolutions");
+    g.sample_size(10);
+    let s = paper_example(3).unwrap();
+    let init = CartesianState::from_classical(&s.initial, MU_EARTH).unwrap();
+    let target = s.target_elements().unwrap();
+    for (n, spacing) in SWEEP {
+        let cfg = PlanConfig::new(spacing * PI / 180.0, 3);
+        g.bench_with_input(BenchmarkId::from_parameter(n), &cfg, |b, cfg| {
+            b.iter(|| plan(black_box(&init), &target, cfg).unwrap())
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench_control_matrix, bench_solve_clarabel, bench_feedback);
+criterion_main!(benches);
