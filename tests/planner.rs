@@ -13,14 +13,7 @@ use nsel::plan::{
 use nsel::{CartesianState, ClassicalElements, Error, FrameVector, HillFrame};
 
 fn run_example(k: u32) -> Plan {
-    let s = paper_example(k).unwrap();
-    let init = CartesianState::from_classical(&s.initial, MU).unwrap();
-    plan(
-        &init,
-        &s.target_elements().unwrap(),
-        &PlanConfig::new(s.burn_spacing, s.revolutions),
-    )
-    .unwrap()
+    run_paper_example(k, None, nsel::plan::Strategy::Feedback)
 }
 
 /// nsel's own figures (m/s), each below the paper's (5.376 cm/s, 15.70 m/s, 17.63 m/s).

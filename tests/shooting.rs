@@ -7,22 +7,11 @@ use nsel::plan::{Plan, PlanConfig, ShootingOptions, Strategy, plan};
 use nsel::{CartesianState, Error};
 
 fn shoot(k: u32) -> Plan {
-    let s = paper_example(k).unwrap();
-    let init = CartesianState::from_classical(&s.initial, MU).unwrap();
-    let cfg = PlanConfig::new(s.burn_spacing, 1).with_strategy(Strategy::Shooting);
-    plan(&init, &s.target_elements().unwrap(), &cfg).unwrap()
+    run_paper_example(k, Some(1), Strategy::Shooting)
 }
 
 fn feedback_total(k: u32) -> f64 {
-    let s = paper_example(k).unwrap();
-    let init = CartesianState::from_classical(&s.initial, MU).unwrap();
-    plan(
-        &init,
-        &s.target_elements().unwrap(),
-        &PlanConfig::new(s.burn_spacing, s.revolutions),
-    )
-    .unwrap()
-    .total_dv()
+    run_paper_example(k, None, Strategy::Feedback).total_dv()
 }
 
 /// nsel's one-orbit figures, m/s.

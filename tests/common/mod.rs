@@ -79,3 +79,17 @@ pub fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
         .map(|(x, y)| (x - y).abs())
         .fold(0.0, f64::max)
 }
+
+/// Plans the paper's Example `k` with its own spacing, over `revolutions` orbits (the paper's
+/// count when `None`), with the given strategy.
+pub fn run_paper_example(
+    k: u32,
+    revolutions: Option<usize>,
+    strategy: nsel::plan::Strategy,
+) -> nsel::plan::Plan {
+    let s = nsel::plan::examples::paper_example(k).unwrap();
+    let init = CartesianState::from_classical(&s.initial, MU).unwrap();
+    let cfg = nsel::plan::PlanConfig::new(s.burn_spacing, revolutions.unwrap_or(s.revolutions))
+        .with_strategy(strategy);
+    nsel::plan::plan(&init, &s.target_elements().unwrap(), &cfg).unwrap()
+}

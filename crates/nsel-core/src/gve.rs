@@ -7,9 +7,9 @@
 
 use nalgebra::{Matrix6x3, Vector6};
 
-use crate::elements::{NonsingularElements, validate_mu};
+use crate::elements::{NonsingularElements, OrbitPoint, validate_mu};
 use crate::frames::{FrameVector, Hill};
-use crate::math::{cos, require_finite_result, sin};
+use crate::math::require_finite_result;
 use crate::{Error, Result};
 
 /// The 6x3 matrix G(e) of Eqs (56)-(61): `de/dt = G a_d + (0, 0, 0, 0, 0, h/r^2)`, with the
@@ -34,13 +34,16 @@ pub(crate) fn gve_matrix_unchecked(n: &NonsingularElements, mu: f64) -> Matrix6x
         eta,
         zeta,
         psi,
-        lambda,
+        ..
     } = *n;
-    let (sl, cl) = (sin(lambda), cos(lambda));
-    let p = n.semi_latus_rectum();
-    let r = n.radius();
-    let h = n.angular_momentum(mu);
-    let c = n.cos_half_inclination();
+    let OrbitPoint {
+        sin_l: sl,
+        cos_l: cl,
+        p,
+        r,
+        h,
+        c,
+    } = n.orbit_point(mu);
     // The cross-track lever shared by Eqs (57), (58) and (61).
     let lever = (zeta * cl - psi * sl) / c;
     let k = r / (2.0 * h * c);

@@ -8,9 +8,9 @@
 
 use nalgebra::{Matrix6, Vector6};
 
-use crate::elements::{NonsingularElements, validate_mu};
+use crate::elements::{NonsingularElements, OrbitPoint, validate_mu};
 use crate::frames::HillState;
-use crate::math::{cos, require_finite_result, sin, wrap_pi};
+use crate::math::{require_finite_result, wrap_pi};
 use crate::{Error, Result};
 
 /// Element difference `de = e_d - e_c` (Eq 3) as (da, dxi, deta, dzeta, dpsi, dlambda); dlambda is
@@ -43,15 +43,18 @@ pub fn hill_map(chief: &NonsingularElements, mu: f64) -> Result<Matrix6<f64>> {
         eta,
         zeta,
         psi,
-        lambda,
+        ..
     } = *chief;
-    let (sl, cl) = (sin(lambda), cos(lambda));
-    let p = chief.semi_latus_rectum();
-    let r = chief.radius();
-    let h = chief.angular_momentum(mu);
+    let OrbitPoint {
+        sin_l: sl,
+        cos_l: cl,
+        p,
+        r,
+        h,
+        c,
+    } = chief.orbit_point(mu);
     let vr = chief.radial_velocity(mu);
     let vt = chief.transverse_velocity(mu);
-    let c = chief.cos_half_inclination();
     let rho = r / p;
     let nu = vr / vt;
     let mut m = Matrix6::zeros();

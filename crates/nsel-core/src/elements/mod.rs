@@ -23,4 +23,4 @@ pub use cartesian::CartesianState;
 pub use classical::ClassicalElements;
 pub(crate) use classical::validate_shape;
 pub use nonsingular::NonsingularElements;
-pub(crate) use nonsingular::validate_mu;
+pub(crate) use nonsingular::{OrbitPoint, validate_mu};

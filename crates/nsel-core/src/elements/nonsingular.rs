@@ -135,6 +135,18 @@ impl NonsingularElements {
             * (1.0 + self.eta * cos(self.lambda) + self.xi * sin(self.lambda))
     }
 
+    /// The quantities at the current true longitude that Eqs (35) and (56)-(61) share.
+    pub(crate) fn orbit_point(&self, mu: f64) -> OrbitPoint {
+        OrbitPoint {
+            sin_l: sin(self.lambda),
+            cos_l: cos(self.lambda),
+            p: self.semi_latus_rectum(),
+            r: self.radius(),
+            h: self.angular_momentum(mu),
+            c: self.cos_half_inclination(),
+        }
+    }
+
     /// Mean motion n = sqrt(mu / a^3), rad/s.
     pub fn mean_motion(&self, mu: f64) -> f64 {
         sqrt(mu / (self.a * self.a * self.a))
@@ -147,6 +159,16 @@ impl NonsingularElements {
     pub fn from_classical(c: &ClassicalElements) -> Result<Self> {
         c.to_nonsingular()
     }
+}
+
+/// sin and cos of lambda, p, r (Eq 7), h, and c = cos(i/2) at one point of an orbit.
+pub(crate) struct OrbitPoint {
+    pub sin_l: f64,
+    pub cos_l: f64,
+    pub p: f64,
+    pub r: f64,
+    pub h: f64,
+    pub c: f64,
 }
 
 impl TryFrom<&ClassicalElements> for NonsingularElements {
