@@ -18,3 +18,6 @@ cargo check -p nsel-core --no-default-features --features libm
 
 echo "== cargo test"
 cargo test --workspace
+
+echo "== Python wheel and tests"
+bash scripts/python-tests.sh

@@ -1,1 +1,39 @@
-//! Python bindings.
+//! Python bindings of nsel: the extension module `nsel._nsel` behind the `nsel` package.
+//!
+//! Thin wrappers: every function validates its arguments, copies them out of Python, calls
+//! nsel-core or nsel-scenario (with the interpreter released for anything that takes time) and
+//! copies the result into new float64 numpy arrays. Planning and the JSON report go through
+//! `nsel_scenario`, the same code as the `nsel` command line.
+
+mod arrays;
+mod elements;
+mod errors;
+mod linear;
+mod planning;
+
+use pyo3::prelude::*;
+
+/// Fuel-optimal impulsive maneuver planning with nonsingular elements (Anderson & Schaub 2012).
+/// The compiled core of the `nsel` package; import `nsel` instead.
+#[pymodule(name = "_nsel")]
+fn nsel_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add("MU_EARTH", nsel_core::MU_EARTH)?;
+    errors::register(m)?;
+    m.add_function(wrap_pyfunction!(elements::nonsingular_from_classical, m)?)?;
+    m.add_function(wrap_pyfunction!(elements::classical_from_nonsingular, m)?)?;
+    m.add_function(wrap_pyfunction!(elements::cartesian_from_classical, m)?)?;
+    m.add_function(wrap_pyfunction!(elements::cartesian_from_nonsingular, m)?)?;
+    m.add_function(wrap_pyfunction!(elements::classical_from_cartesian, m)?)?;
+    m.add_function(wrap_pyfunction!(elements::nonsingular_from_cartesian, m)?)?;
+    m.add_function(wrap_pyfunction!(linear::hill_state, m)?)?;
+    m.add_function(wrap_pyfunction!(linear::hill_map, m)?)?;
+    m.add_function(wrap_pyfunction!(linear::gve_matrix, m)?)?;
+    m.add_function(wrap_pyfunction!(linear::control_matrix, m)?)?;
+    m.add_function(wrap_pyfunction!(linear::linear_map_accuracy, m)?)?;
+    m.add_function(wrap_pyfunction!(planning::plan, m)?)?;
+    m.add_class::<planning::PyScenario>()?;
+    m.add_class::<planning::PyPlan>()?;
+    m.add_class::<linear::PyAccuracyReport>()?;
+    Ok(())
+}

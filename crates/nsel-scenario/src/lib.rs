@@ -12,4 +12,4 @@ pub mod report;
 mod scenario;
 
 pub use error::ScenarioError;
-pub use scenario::{Initial, Scenario};
+pub use scenario::{Initial, Scenario, parse_strategy};

@@ -121,8 +121,8 @@ impl Scenario {
     }
 }
 
-/// Parses strategy names `feedback` and `shooting`.
-pub(crate) fn parse_strategy(s: &str) -> Option<Strategy> {
+/// Parses the strategy names of scenario files, `feedback` and `shooting`.
+pub fn parse_strategy(s: &str) -> Option<Strategy> {
     match s {
         "feedback" => Some(Strategy::Feedback),
         "shooting" => Some(Strategy::Shooting),

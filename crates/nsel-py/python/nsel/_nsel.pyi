@@ -1,0 +1,229 @@
+"""Type stubs of the compiled module nsel._nsel (hand-written; checked with mypy --strict and
+mypy.stubtest). Units: m, m/s, s, rad unless a name says otherwise."""
+
+from os import PathLike
+from typing import Any, Final, Literal, TypeAlias, final
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+_F64: TypeAlias = NDArray[np.float64]
+_I64: TypeAlias = NDArray[np.int64]
+_Strategy: TypeAlias = Literal["feedback", "shooting"]
+
+__all__ = [
+    "MU_EARTH",
+    "AccuracyReport",
+    "InfeasibleError",
+    "InvalidInputError",
+    "NselError",
+    "Plan",
+    "Scenario",
+    "ScenarioFileError",
+    "ScenarioNotFoundError",
+    "ScenarioReadError",
+    "ShootingError",
+    "SolverError",
+    "__version__",
+    "cartesian_from_classical",
+    "cartesian_from_nonsingular",
+    "classical_from_cartesian",
+    "classical_from_nonsingular",
+    "control_matrix",
+    "gve_matrix",
+    "hill_map",
+    "hill_state",
+    "linear_map_accuracy",
+    "nonsingular_from_cartesian",
+    "nonsingular_from_classical",
+    "plan",
+]
+
+__version__: Final[str]
+#: Earth's gravitational parameter, m^3/s^2.
+MU_EARTH: Final[float]
+
+class NselError(Exception):
+    """Base class of every error raised by nsel."""
+
+class InvalidInputError(NselError, ValueError):
+    """An invalid argument (non-finite, out of domain, wrong shape, bad spacing, ...)."""
+
+class ScenarioFileError(InvalidInputError):
+    """A scenario file whose content is invalid."""
+
+    path: str | None
+    key: str | None
+
+class ScenarioReadError(NselError, OSError):
+    """A scenario file that cannot be read."""
+
+class ScenarioNotFoundError(ScenarioReadError, FileNotFoundError):
+    """A scenario file that does not exist."""
+
+class InfeasibleError(NselError):
+    """The burns cannot produce the requested element change."""
+
+    residual: float
+
+class SolverError(NselError):
+    """The conic solver stopped without solving the problem."""
+
+    status: str
+
+class ShootingError(SolverError):
+    """Shooting did not reach the target within its iteration cap (status 'not_converged')."""
+
+    iterations: int
+    residual_a_m: float
+    residual_max: float
+
+# Element conversions: a (6,) vector or an (n, 6) batch in, the same shape out.
+def nonsingular_from_classical(coe: ArrayLike) -> _F64: ...
+def classical_from_nonsingular(nse: ArrayLike) -> _F64: ...
+def cartesian_from_classical(coe: ArrayLike, mu: float = ...) -> tuple[_F64, _F64]: ...
+def cartesian_from_nonsingular(nse: ArrayLike, mu: float = ...) -> tuple[_F64, _F64]: ...
+def classical_from_cartesian(r: ArrayLike, v: ArrayLike, mu: float = ...) -> _F64: ...
+def nonsingular_from_cartesian(r: ArrayLike, v: ArrayLike, mu: float = ...) -> _F64: ...
+
+# Relative motion and the linear maps.
+def hill_state(r_chief: ArrayLike, v_chief: ArrayLike, r_deputy: ArrayLike, v_deputy: ArrayLike) -> _F64: ...
+def hill_map(nse_chief: ArrayLike, mu: float = ...) -> _F64: ...
+def gve_matrix(nse: ArrayLike, mu: float = ...) -> _F64: ...
+def control_matrix(nse: ArrayLike, burn_spacing: float, mu: float = ...) -> _F64: ...
+@final
+class AccuracyReport:
+    """Accuracy of the linear map and of HCW against exact relative motion (Sec II.D)."""
+
+    @property
+    def time(self) -> _F64: ...
+    @property
+    def separation(self) -> _F64: ...
+    @property
+    def linear_map_position_error(self) -> _F64: ...
+    @property
+    def linear_map_velocity_error(self) -> _F64: ...
+    @property
+    def hcw_position_error(self) -> _F64: ...
+    @property
+    def hcw_velocity_error(self) -> _F64: ...
+    @property
+    def linear_map_max(self) -> tuple[float, float]: ...
+    @property
+    def hcw_max(self) -> tuple[float, float]: ...
+
+def linear_map_accuracy(
+    chief: ArrayLike,
+    deputy: ArrayLike,
+    orbits: float = 5.0,
+    samples: int = 2000,
+    mu: float = ...,
+) -> AccuracyReport: ...
+
+# Planning.
+@final
+class Scenario:
+    """A correction problem: initial state, target, burn spacing, revolutions, strategy, mu."""
+
+    def __new__(
+        cls,
+        initial: ArrayLike,
+        target: ArrayLike,
+        burn_spacing_deg: float,
+        revolutions: int,
+        mu: float = ...,
+        strategy: _Strategy = "feedback",
+        name: str | None = None,
+    ) -> Scenario: ...
+    @staticmethod
+    def from_file(path: str | PathLike[str]) -> Scenario: ...
+    @staticmethod
+    def paper_example(k: int) -> Scenario: ...
+    def with_strategy(self, strategy: _Strategy) -> Scenario: ...
+    def plan(self) -> Plan: ...
+    @property
+    def name(self) -> str | None: ...
+    @property
+    def mu(self) -> float: ...
+    @property
+    def burn_spacing_deg(self) -> float: ...
+    @property
+    def burns_per_revolution(self) -> int: ...
+    @property
+    def revolutions(self) -> int: ...
+    @property
+    def strategy(self) -> _Strategy: ...
+    @property
+    def initial_state(self) -> tuple[_F64, _F64]: ...
+    @property
+    def target(self) -> _F64: ...
+
+@final
+class Plan:
+    """A planned and executed maneuver sequence."""
+
+    @property
+    def total_dv(self) -> float: ...
+    @property
+    def total_lower_bound(self) -> float: ...
+    @property
+    def revolution_costs(self) -> _F64: ...
+    @property
+    def lower_bounds(self) -> _F64: ...
+    @property
+    def gaps(self) -> _F64: ...
+    @property
+    def statuses(self) -> list[str]: ...
+    @property
+    def iterations(self) -> _I64: ...
+    @property
+    def shooting_iterations(self) -> _I64: ...
+    @property
+    def residuals(self) -> _F64: ...
+    @property
+    def burns_per_revolution(self) -> int: ...
+    @property
+    def burn_revolution(self) -> _I64: ...
+    @property
+    def burn_index(self) -> _I64: ...
+    @property
+    def burn_longitude(self) -> _F64: ...
+    @property
+    def burn_time(self) -> _F64: ...
+    @property
+    def dv_rtn(self) -> _F64: ...
+    @property
+    def dv_inertial(self) -> _F64: ...
+    @property
+    def dv_magnitude(self) -> _F64: ...
+    @property
+    def final_error(self) -> dict[str, float]: ...
+    @property
+    def final_error_nonsingular(self) -> dict[str, float]: ...
+    @property
+    def final_state(self) -> tuple[_F64, _F64]: ...
+    @property
+    def final_time(self) -> float: ...
+    @property
+    def history_time(self) -> _F64: ...
+    @property
+    def history_classical(self) -> _F64: ...
+    @property
+    def history_nonsingular(self) -> _F64: ...
+    @property
+    def history_error(self) -> _F64: ...
+    @property
+    def scenario(self) -> Scenario: ...
+    def to_json(self) -> str: ...
+    def to_dict(self) -> dict[str, Any]: ...
+    def plot(self) -> tuple[Any, Any]:
+        """(burns, errors) matplotlib figures; needs the 'plot' extra."""
+
+def plan(
+    initial: ArrayLike,
+    target: ArrayLike,
+    burn_spacing_deg: float,
+    revolutions: int,
+    mu: float = ...,
+    strategy: _Strategy = "feedback",
+) -> Plan: ...

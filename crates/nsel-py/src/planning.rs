@@ -1,0 +1,633 @@
+//! Scenarios and plans: the same `nsel_scenario::Scenario` and JSON report as the `nsel` command
+//! line, so a plan made here and one made by `nsel plan FILE --format json` are the same numbers.
+
+use std::f64::consts::PI;
+use std::path::PathBuf;
+
+use nsel_core::plan::feedback::MAX_BURNS;
+use nsel_core::plan::{ElementErrors, Plan, Strategy, TargetElements, burn_count};
+use nsel_core::{CartesianState, MU_EARTH};
+use nsel_scenario::report::{plan_json, plan_report, strategy_name};
+use nsel_scenario::{Initial, Scenario};
+use numpy::{PyArray1, PyArray2};
+use pyo3::prelude::*;
+use pyo3::sync::PyOnceLock;
+use pyo3::types::PyDict;
+
+use crate::arrays::{StateArrays, int_out, matrix_out, vec_out, vector, vector_of};
+use crate::elements::classical;
+use crate::errors::{CoreError, CoreResultExt, invalid_input, scenario_error};
+
+/// Degrees to radians, written as the scenario files are read (`spacing_deg * DEG`), so the same
+/// spacing in degrees gives the same radians bit for bit.
+const DEG: f64 = PI / 180.0;
+
+fn parse_strategy(s: &str) -> PyResult<Strategy> {
+    nsel_scenario::parse_strategy(s)
+        .ok_or_else(|| invalid_input(format!("unknown strategy {s:?}: use \"feedback\" or \"shooting\"")))
+}
+
+fn state_out<'py>(py: Python<'py>, s: &CartesianState) -> StateArrays<'py> {
+    (
+        vec_out(py, s.r.iter().copied().collect()),
+        vec_out(py, s.v.iter().copied().collect()),
+    )
+}
+
+/// A correction problem: initial state, target, burn spacing, revolutions, strategy and mu, in SI
+/// units. Made from a scenario file (`Scenario.from_file`, the command line's format), one of the
+/// paper's examples (`Scenario.paper_example`), or from arrays:
+///
+/// Scenario(initial, target, burn_spacing_deg, revolutions, mu=MU_EARTH, strategy="feedback",
+/// name=None)
+///
+/// Parameters
+/// ----------
+/// initial : array_like, (6,)
+///     Initial osculating classical elements (a [m], e, i [rad], raan [rad], argp [rad], f [rad]).
+/// target : array_like, (5,) or (6,)
+///     Target classical elements (a [m], e, i [rad], raan [rad], argp [rad]); a sixth entry (f) is
+///     ignored, since lambda is not controlled.
+/// burn_spacing_deg : float
+///     True-longitude step between burns, deg; must divide 360.
+/// revolutions : int
+///     Correction orbits, >= 1; each is re-planned from the state actually reached.
+/// mu : float, optional
+///     Gravitational parameter, m^3/s^2 (default MU_EARTH).
+/// strategy : {"feedback", "shooting"}, optional
+///     "feedback" (the paper's: command target - current once per orbit) or "shooting" (iterate
+///     each orbit on the exact trajectory until it ends on the target).
+/// name : str or None, optional
+///     A name for reports.
+///
+/// Raises
+/// ------
+/// InvalidInputError
+///     Any invalid argument.
+#[pyclass(frozen, module = "nsel", name = "Scenario")]
+pub(crate) struct PyScenario {
+    inner: Scenario,
+}
+
+impl PyScenario {
+    /// A validated scenario from arrays, as `Scenario(...)`.
+    pub(crate) fn build(
+        initial: &Bound<'_, PyAny>,
+        target: &Bound<'_, PyAny>,
+        burn_spacing_deg: f64,
+        revolutions: i64,
+        mu: f64,
+        strategy: &str,
+        name: Option<String>,
+    ) -> PyResult<Self> {
+        if !mu.is_finite() || mu <= 0.0 {
+            return Err(invalid_input(format!(
+                "mu = {mu} is out of range: mu > 0 m^3/s^2"
+            )));
+        }
+        let initial = classical(&vector(initial, "initial")?).py_context("initial")?;
+        // The state must have an orbit under this mu (as a scenario file's initial state must).
+        CartesianState::from_classical(&initial, mu)
+            .and_then(|s| s.to_nonsingular(mu))
+            .py_context("initial")?;
+        let t = vector_of(target, "target", &[5, 6])?;
+        let target =
+            TargetElements::from_classical(t[0], t[1], t[2], t[3], t[4]).py_context("target")?;
+        let burn_spacing = burn_spacing_deg * DEG;
+        let burns = burn_count(burn_spacing).py()?;
+        if revolutions < 1 {
+            return Err(invalid_input(format!(
+                "revolutions must be at least 1, got {revolutions}"
+            )));
+        }
+        let revolutions = usize::try_from(revolutions).unwrap_or(usize::MAX);
+        let total = burns.saturating_mul(revolutions);
+        if total > MAX_BURNS {
+            return Err(CoreError::from(nsel_core::Error::TooManyBurns {
+                burns: total,
+                max: MAX_BURNS,
+            })
+            .into());
+        }
+        Ok(Self {
+            inner: Scenario {
+                name,
+                mu,
+                initial: Initial::Classical(initial),
+                target,
+                burn_spacing,
+                revolutions,
+                strategy: parse_strategy(strategy)?,
+            },
+        })
+    }
+
+    /// Plans and executes the scenario with the interpreter released.
+    pub(crate) fn run(&self, py: Python<'_>) -> PyResult<PyPlan> {
+        let scenario = self.inner.clone();
+        let (scenario, plan) = py.detach(move || {
+            let plan = scenario.plan();
+            (scenario, plan)
+        });
+        Ok(PyPlan {
+            plan: plan.py()?,
+            scenario,
+            json: PyOnceLock::new(),
+        })
+    }
+}
+
+#[pymethods]
+impl PyScenario {
+    #[new]
+    #[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback", name = None))]
+    fn new(
+        initial: &Bound<'_, PyAny>,
+        target: &Bound<'_, PyAny>,
+        burn_spacing_deg: f64,
+        revolutions: i64,
+        mu: f64,
+        strategy: &str,
+        name: Option<String>,
+    ) -> PyResult<Self> {
+        Self::build(
+            initial,
+            target,
+            burn_spacing_deg,
+            revolutions,
+            mu,
+            strategy,
+            name,
+        )
+    }
+
+    /// Reads a scenario file of the `nsel` command line: TOML, or JSON if the name ends in .json
+    /// (see examples/scenarios/).
+    ///
+    /// Parameters
+    /// ----------
+    /// path : str or os.PathLike
+    ///
+    /// Raises
+    /// ------
+    /// ScenarioNotFoundError
+    ///     The file does not exist (a FileNotFoundError).
+    /// ScenarioReadError
+    ///     The file cannot be read (an OSError).
+    /// ScenarioFileError
+    ///     Bad content: syntax, an unknown or missing key, a value out of range (an
+    ///     InvalidInputError, so a ValueError).
+    #[staticmethod]
+    fn from_file(path: PathBuf) -> PyResult<Self> {
+        Scenario::from_path(&path)
+            .map(|inner| Self { inner })
+            .map_err(scenario_error)
+    }
+
+    /// The paper's Example k (Sec IV.B): 1 (Table 2, inclination change, 10 deg spacing, one
+    /// orbit), 2 (Table 3, circularising at GEO, 30 deg, three orbits) or 3 (Table 4, general
+    /// transfer, 5 deg, three orbits).
+    ///
+    /// Raises
+    /// ------
+    /// InvalidInputError
+    ///     k other than 1, 2 or 3.
+    #[staticmethod]
+    fn paper_example(k: i64) -> PyResult<Self> {
+        let k = u32::try_from(k)
+            .map_err(|_| invalid_input(format!("example must be 1, 2 or 3, got {k}")))?;
+        Scenario::paper_example(k).map(|inner| Self { inner }).py()
+    }
+
+    /// The same scenario with another strategy ("feedback" or "shooting").
+    fn with_strategy(&self, strategy: &str) -> PyResult<Self> {
+        Ok(Self {
+            inner: Scenario {
+                strategy: parse_strategy(strategy)?,
+                ..self.inner.clone()
+            },
+        })
+    }
+
+    /// Plans and executes the scenario (the interpreter is released meanwhile).
+    ///
+    /// Returns
+    /// -------
+    /// Plan
+    ///
+    /// Raises
+    /// ------
+    /// InfeasibleError
+    ///     The burns cannot produce the change (too few burns per orbit).
+    /// SolverError
+    ///     The conic solver failed; ShootingError if shooting did not converge.
+    fn plan(&self, py: Python<'_>) -> PyResult<PyPlan> {
+        self.run(py)
+    }
+
+    /// The scenario's name, or None.
+    #[getter]
+    fn name(&self) -> Option<String> {
+        self.inner.name.clone()
+    }
+
+    /// Gravitational parameter, m^3/s^2.
+    #[getter]
+    fn mu(&self) -> f64 {
+        self.inner.mu
+    }
+
+    /// Burn spacing in true longitude, deg: 360 / burns_per_revolution (the spacing given, which
+    /// divides 360 deg, without the round-off of its conversion to radians and back).
+    #[getter]
+    fn burn_spacing_deg(&self) -> PyResult<f64> {
+        Ok(360.0 / burn_count(self.inner.burn_spacing).py()? as f64)
+    }
+
+    /// Burns per correction orbit, 360 / burn_spacing_deg.
+    #[getter]
+    fn burns_per_revolution(&self) -> PyResult<usize> {
+        burn_count(self.inner.burn_spacing).py()
+    }
+
+    /// Correction orbits.
+    #[getter]
+    fn revolutions(&self) -> usize {
+        self.inner.revolutions
+    }
+
+    /// "feedback" or "shooting".
+    #[getter]
+    fn strategy(&self) -> &'static str {
+        strategy_name(self.inner.strategy)
+    }
+
+    /// The initial inertial state (r [m], v [m/s]), each (3,).
+    #[getter]
+    fn initial_state<'py>(&self, py: Python<'py>) -> PyResult<StateArrays<'py>> {
+        Ok(state_out(py, &self.inner.initial_state().py()?))
+    }
+
+    /// The controlled target elements (a [m], xi, eta, zeta, psi), (5,).
+    #[getter]
+    fn target<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        vec_out(py, self.inner.target.to_vector().iter().copied().collect())
+    }
+
+    fn __repr__(&self) -> String {
+        let s = &self.inner;
+        format!(
+            "Scenario(name={}, strategy='{}', burn_spacing_deg={}, revolutions={}, mu={:e})",
+            s.name
+                .as_ref()
+                .map_or("None".to_string(), |n| format!("{n:?}")),
+            strategy_name(s.strategy),
+            burn_count(s.burn_spacing).map_or(f64::NAN, |n| 360.0 / n as f64),
+            s.revolutions,
+            s.mu
+        )
+    }
+}
+
+/// A planned and executed maneuver sequence, from `nsel.plan(...)` or `Scenario.plan()`.
+///
+/// Per revolution (R correction orbits): `revolution_costs`, `lower_bounds`, `gaps`, `statuses`,
+/// `iterations`, `shooting_iterations`, `residuals`. Per burn (N burns in all): `burn_revolution`,
+/// `burn_index`, `burn_longitude`, `burn_time`, `dv_rtn`, `dv_inertial`, `dv_magnitude`. Along the
+/// trajectory: `history_time`, `history_classical`, `history_nonsingular`, `history_error`.
+/// `to_json()` is exactly the command line's `--format json`; `plot()` draws its figures.
+#[pyclass(frozen, module = "nsel", name = "Plan")]
+pub(crate) struct PyPlan {
+    scenario: Scenario,
+    plan: Plan,
+    json: PyOnceLock<String>,
+}
+
+impl PyPlan {
+    fn per_revolution(&self, pick: impl Fn(&nsel_core::plan::RevolutionReport) -> f64) -> Vec<f64> {
+        self.plan.revolutions.iter().map(pick).collect()
+    }
+
+    fn per_burn(&self, pick: impl Fn(&nsel_core::plan::Burn) -> f64) -> Vec<f64> {
+        self.plan.burns.iter().map(pick).collect()
+    }
+
+    fn json(&self, py: Python<'_>) -> PyResult<&str> {
+        self.json
+            .get_or_try_init(py, || plan_json(&self.scenario, &self.plan).py())
+            .map(String::as_str)
+    }
+}
+
+#[pymethods]
+impl PyPlan {
+    /// Total velocity change, m/s.
+    #[getter]
+    fn total_dv(&self) -> f64 {
+        self.plan.total_dv()
+    }
+
+    /// Sum of the per-revolution certified lower bounds on the optimal cost, m/s.
+    #[getter]
+    fn total_lower_bound(&self) -> f64 {
+        self.plan.total_lower_bound()
+    }
+
+    /// Cost of each correction orbit, m/s, (R,).
+    #[getter]
+    fn revolution_costs<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        vec_out(py, self.per_revolution(|r| r.cost()))
+    }
+
+    /// Certified lower bound on each orbit's optimal cost (the dual objective), m/s, (R,).
+    #[getter]
+    fn lower_bounds<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        vec_out(py, self.per_revolution(|r| r.lower_bound()))
+    }
+
+    /// Duality gap of each orbit's solve, m/s, (R,).
+    #[getter]
+    fn gaps<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        vec_out(py, self.per_revolution(|r| r.solution.gap()))
+    }
+
+    /// Solver status of each orbit ("solved", ...).
+    #[getter]
+    fn statuses(&self) -> Vec<&'static str> {
+        self.plan
+            .revolutions
+            .iter()
+            .map(|r| r.status().as_str())
+            .collect()
+    }
+
+    /// Solver iterations of each orbit's (final) solve, int64 (R,).
+    #[getter]
+    fn iterations<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<i64>> {
+        int_out(
+            py,
+            self.plan
+                .revolutions
+                .iter()
+                .map(|r| r.solution.iterations as usize),
+        )
+    }
+
+    /// Solves per orbit: 1 for feedback, the iteration count for shooting, int64 (R,).
+    #[getter]
+    fn shooting_iterations<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<i64>> {
+        int_out(
+            py,
+            self.plan.revolutions.iter().map(|r| r.shooting_iterations),
+        )
+    }
+
+    /// Error left at the end of each orbit, target - achieved, over (a [m], xi, eta, zeta, psi),
+    /// (R, 5).
+    #[getter]
+    fn residuals<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        let r = &self.plan.revolutions;
+        matrix_out(py, r.len(), 5, |i, j| r[i].residual[j])
+    }
+
+    /// Burns per correction orbit.
+    #[getter]
+    fn burns_per_revolution(&self) -> PyResult<usize> {
+        burn_count(self.scenario.burn_spacing).py()
+    }
+
+    /// Revolution of each burn, from 0, int64 (N,).
+    #[getter]
+    fn burn_revolution<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<i64>> {
+        int_out(py, self.plan.burns.iter().map(|b| b.revolution))
+    }
+
+    /// Index of each burn within its revolution, from 1 (j of Eq 95), int64 (N,).
+    #[getter]
+    fn burn_index<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<i64>> {
+        int_out(py, self.plan.burns.iter().map(|b| b.index))
+    }
+
+    /// Planned true longitude of each burn, rad, not wrapped (increasing across orbits), (N,).
+    #[getter]
+    fn burn_longitude<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        vec_out(py, self.per_burn(|b| b.longitude))
+    }
+
+    /// Time of each burn since the start, s, (N,).
+    #[getter]
+    fn burn_time<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        vec_out(py, self.per_burn(|b| b.t))
+    }
+
+    /// Each burn's dv in the local radial / in-track / cross-track frame, m/s, (N, 3).
+    #[getter]
+    fn dv_rtn<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        let b = &self.plan.burns;
+        matrix_out(py, b.len(), 3, |i, j| b[i].dv_local.to_array()[j])
+    }
+
+    /// Each burn's dv in the inertial frame, m/s, (N, 3).
+    #[getter]
+    fn dv_inertial<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        let b = &self.plan.burns;
+        matrix_out(py, b.len(), 3, |i, j| b[i].dv_inertial.to_array()[j])
+    }
+
+    /// |dv| of each burn, m/s, (N,).
+    #[getter]
+    fn dv_magnitude<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        vec_out(py, self.per_burn(|b| b.magnitude()))
+    }
+
+    /// Final classical errors, achieved - target, as in the JSON report: keys a_m, e, i_deg,
+    /// raan_deg, argp_deg. An angle the target leaves undefined is 0 (argp for e = 0, raan for
+    /// i = 0).
+    #[getter]
+    fn final_error<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let e = plan_report(&self.scenario, &self.plan).py()?.final_error;
+        let d = PyDict::new(py);
+        d.set_item("a_m", e.a_m)?;
+        d.set_item("e", e.e)?;
+        d.set_item("i_deg", e.i_deg)?;
+        d.set_item("raan_deg", e.raan_deg)?;
+        d.set_item("argp_deg", e.argp_deg)?;
+        Ok(d)
+    }
+
+    /// Final nonsingular errors, achieved - target, as in the JSON report: keys a_m, xi, eta,
+    /// zeta, psi.
+    #[getter]
+    fn final_error_nonsingular<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let e = plan_report(&self.scenario, &self.plan)
+            .py()?
+            .final_error_nonsingular;
+        let d = PyDict::new(py);
+        d.set_item("a_m", e.a_m)?;
+        d.set_item("xi", e.xi)?;
+        d.set_item("eta", e.eta)?;
+        d.set_item("zeta", e.zeta)?;
+        d.set_item("psi", e.psi)?;
+        Ok(d)
+    }
+
+    /// The inertial state after the last burn (r [m], v [m/s]), each (3,).
+    #[getter]
+    fn final_state<'py>(&self, py: Python<'py>) -> StateArrays<'py> {
+        state_out(py, &self.plan.final_state)
+    }
+
+    /// Time of the last burn since the start, s.
+    #[getter]
+    fn final_time(&self) -> f64 {
+        self.plan.final_time
+    }
+
+    /// Times of the history samples since the start, s, (n,): the start, after every burn, and
+    /// in between at most 5 deg of mean longitude apart.
+    #[getter]
+    fn history_time<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        vec_out(py, self.plan.history.iter().map(|h| h.t).collect())
+    }
+
+    /// Osculating classical elements along the trajectory (a [m], e, i, raan, argp, f [rad]),
+    /// (n, 6).
+    #[getter]
+    fn history_classical<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        let h = &self.plan.history;
+        matrix_out(py, h.len(), 6, |i, j| {
+            let c = &h[i].classical;
+            [c.a, c.e, c.i, c.raan, c.argp, c.f][j]
+        })
+    }
+
+    /// Osculating nonsingular elements along the trajectory (a [m], xi, eta, zeta, psi,
+    /// lambda [rad]), (n, 6).
+    #[getter]
+    fn history_nonsingular<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        let h = &self.plan.history;
+        matrix_out(py, h.len(), 6, |i, j| h[i].nonsingular.to_array()[j])
+    }
+
+    /// Classical element errors along the trajectory, achieved - target (a [m], e, i, raan,
+    /// argp [rad]; angles wrapped to (-pi, pi], undefined ones 0), (n, 5): the data of the
+    /// command line's errors figure.
+    #[getter]
+    fn history_error<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let target = self.plan.target.to_classical().py()?;
+        let errors: Vec<ElementErrors> = self
+            .plan
+            .history
+            .iter()
+            .map(|h| ElementErrors::between(&h.classical, &target))
+            .collect();
+        Ok(matrix_out(py, errors.len(), 5, |i, j| {
+            let e = &errors[i];
+            [e.a, e.e, e.i, e.raan, e.argp][j]
+        }))
+    }
+
+    /// The scenario the plan was made from.
+    #[getter]
+    fn scenario(&self) -> PyScenario {
+        PyScenario {
+            inner: self.scenario.clone(),
+        }
+    }
+
+    /// The JSON report, exactly as `nsel plan SCENARIO --format json` prints it (without the
+    /// final newline). Units are in the keys.
+    fn to_json(&self, py: Python<'_>) -> PyResult<String> {
+        Ok(self.json(py)?.to_string())
+    }
+
+    /// The JSON report as a dict (`json.loads(plan.to_json())`).
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        py.import("json")?.call_method1("loads", (self.json(py)?,))
+    }
+
+    /// Draws the command line's two figures with matplotlib: the burn sequence (dv radial,
+    /// in-track and cross-track [m/s] against true longitude since the start [deg], as stems) and
+    /// the classical element errors, achieved - target, against time [h] (a [m], e, i, raan,
+    /// argp [deg]).
+    ///
+    /// Returns
+    /// -------
+    /// (burns, errors) : tuple of matplotlib.figure.Figure
+    ///
+    /// Raises
+    /// ------
+    /// ImportError
+    ///     matplotlib is not installed (install the extra: pip install 'nsel[plot]').
+    fn plot<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyAny>> {
+        slf.py()
+            .import("nsel.plotting")?
+            .call_method1("plot_plan", (slf,))
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Plan(name={}, strategy='{}', revolutions={}, burns={}, total_dv={:.9} m/s)",
+            self.scenario
+                .name
+                .as_ref()
+                .map_or("None".to_string(), |n| format!("{n:?}")),
+            strategy_name(self.scenario.strategy),
+            self.plan.revolutions.len(),
+            self.plan.burns.len(),
+            self.plan.total_dv()
+        )
+    }
+}
+
+/// Plans and executes a correction from classical elements, as `Scenario(...).plan()`.
+///
+/// Parameters
+/// ----------
+/// initial : array_like, (6,)
+///     Initial osculating classical elements (a [m], e, i [rad], raan [rad], argp [rad], f [rad]).
+/// target : array_like, (5,) or (6,)
+///     Target classical elements (a [m], e, i [rad], raan [rad], argp [rad]); f is ignored.
+/// burn_spacing_deg : float
+///     True-longitude step between burns, deg; must divide 360.
+/// revolutions : int
+///     Correction orbits, >= 1.
+/// mu : float, optional
+///     Gravitational parameter, m^3/s^2 (default MU_EARTH).
+/// strategy : {"feedback", "shooting"}, optional
+///
+/// Returns
+/// -------
+/// Plan
+///
+/// Raises
+/// ------
+/// InvalidInputError
+///     Any invalid argument (non-finite, out of domain, wrong shape, bad spacing, revolutions < 1,
+///     unknown strategy).
+/// InfeasibleError
+///     The burns cannot produce the change (e.g. one burn per orbit for a five-element change).
+/// SolverError
+///     The conic solver failed; ShootingError if shooting did not converge.
+#[pyfunction]
+#[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback"))]
+pub(crate) fn plan(
+    py: Python<'_>,
+    initial: &Bound<'_, PyAny>,
+    target: &Bound<'_, PyAny>,
+    burn_spacing_deg: f64,
+    revolutions: i64,
+    mu: f64,
+    strategy: &str,
+) -> PyResult<PyPlan> {
+    PyScenario::build(
+        initial,
+        target,
+        burn_spacing_deg,
+        revolutions,
+        mu,
+        strategy,
+        None,
+    )?
+    .run(py)
+}
