@@ -24,7 +24,10 @@ fn first_orbit() -> (NonsingularElements, Vector5<f64>) {
 
 fn first_orbit_matrix(spacing_deg: f64) -> (DMatrix<f64>, Vector5<f64>) {
     let (n0, de) = first_orbit();
-    (control_matrix(&n0, spacing_deg * PI / 180.0, MU_EARTH).unwrap(), de)
+    (
+        control_matrix(&n0, spacing_deg * PI / 180.0, MU_EARTH).unwrap(),
+        de,
+    )
 }
 
 fn bench_control_matrix(c: &mut Criterion) {
@@ -43,12 +46,16 @@ fn bench_solve_clarabel(c: &mut Criterion) {
     g.sample_size(20);
     for (n, spacing) in SWEEP {
         let (b, de) = first_orbit_matrix(spacing);
-        g.bench_with_input(BenchmarkId::from_parameter(n), &(b, de), |bench, (b, de)| {
-            bench.iter(|| {
-                let p = ImpulseProblem::new(black_box(b), black_box(de)).unwrap();
-                solve_clarabel(&p, &ClarabelOptions::default()).unwrap()
-            })
-        });
+        g.bench_with_input(
+            BenchmarkId::from_parameter(n),
+            &(b, de),
+            |bench, (b, de)| {
+                bench.iter(|| {
+                    let p = ImpulseProblem::new(black_box(b), black_box(de)).unwrap();
+                    solve_clarabel(&p, &ClarabelOptions::default()).unwrap()
+                })
+            },
+        );
     }
     g.finish();
 }
@@ -68,5 +75,10 @@ fn bench_feedback(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench_control_matrix, bench_solve_clarabel, bench_feedback);
+criterion_group!(
+    benches,
+    bench_control_matrix,
+    bench_solve_clarabel,
+    bench_feedback
+);
 criterion_main!(benches);

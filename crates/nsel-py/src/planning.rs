@@ -23,8 +23,11 @@ use crate::errors::{CoreError, CoreResultExt, invalid_input, scenario_error};
 const DEG: f64 = PI / 180.0;
 
 fn parse_strategy(s: &str) -> PyResult<Strategy> {
-    nsel_scenario::parse_strategy(s)
-        .ok_or_else(|| invalid_input(format!("unknown strategy {s:?}: use \"feedback\" or \"shooting\"")))
+    nsel_scenario::parse_strategy(s).ok_or_else(|| {
+        invalid_input(format!(
+            "unknown strategy {s:?}: use \"feedback\" or \"shooting\""
+        ))
+    })
 }
 
 fn state_out<'py>(py: Python<'py>, s: &CartesianState) -> StateArrays<'py> {
