@@ -14,7 +14,6 @@ pub mod problem;
 pub mod clarabel_backend;
 #[cfg(feature = "clarabel")]
 pub mod feedback;
-#[cfg(feature = "clarabel")]
 pub mod target;
 
 pub use control::{burn_count, burn_longitudes, control_matrix};
@@ -25,5 +24,4 @@ pub use feedback::{
     Burn, ElementErrors, HistorySample, Plan, PlanConfig, RevolutionReport, ShootingOptions,
     Strategy, plan,
 };
-#[cfg(feature = "clarabel")]
 pub use target::TargetElements;
