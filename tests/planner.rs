@@ -263,3 +263,35 @@ fn bad_input_is_a_typed_error() {
         ImpulseProblem::new(&DMatrix::from_element(5, 6, f64::NAN), &Vector5::zeros()).is_err()
     );
 }
+
+/// The paper's examples and the one-orbit shooting results do not depend on the back end.
+#[test]
+fn examples_agree_across_solvers() {
+    use nsel::plan::{SolverKind, Strategy};
+    for k in 1..=3 {
+        let s = paper_example(k).unwrap();
+        let init = CartesianState::from_classical(&s.initial, MU).unwrap();
+        let target = s.target_elements().unwrap();
+        for (strategy, revs) in [(Strategy::Feedback, s.revolutions), (Strategy::Shooting, 1)] {
+            let run = |kind| {
+                let cfg = PlanConfig::new(s.burn_spacing, revs)
+                    .with_strategy(strategy)
+                    .with_solver(kind);
+                plan(&init, &target, &cfg).unwrap()
+            };
+            let (a, b) = (run(SolverKind::Structured), run(SolverKind::Clarabel));
+            let (ta, tb) = (a.total_dv(), b.total_dv());
+            assert!(
+                (ta - tb).abs() <= 1e-9 * tb,
+                "example {k} {strategy:?}: {ta} vs {tb}"
+            );
+            for r in &a.revolutions {
+                assert!(
+                    r.solution.relative_gap() <= 1e-10,
+                    "example {k} {strategy:?}: gap {}",
+                    r.solution.relative_gap()
+                );
+            }
+        }
+    }
+}

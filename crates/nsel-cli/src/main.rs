@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand, ValueEnum};
-use nsel_core::plan::Strategy;
+use nsel_core::plan::{SolverKind, Strategy};
 use nsel_core::validation::{linear_map_accuracy, table1_chief, table1_deputy};
 use nsel_scenario::{Scenario, ScenarioError, report};
 
@@ -51,6 +51,9 @@ struct PlanArgs {
     /// Override the scenario's strategy.
     #[arg(long, value_enum)]
     strategy: Option<StrategyArg>,
+    /// Override the scenario's SOCP solver.
+    #[arg(long, value_enum)]
+    solver: Option<SolverArg>,
 }
 
 #[derive(clap::Args, Debug)]
@@ -85,6 +88,14 @@ enum StrategyArg {
     Feedback,
     /// Iterate each orbit on the exact trajectory until it ends on the target.
     Shooting,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+enum SolverArg {
+    /// The structured active-set interior-point solver (the default).
+    Structured,
+    /// Clarabel, the general conic solver (the reference).
+    Clarabel,
 }
 
 /// A failure with its exit code; the message is printed on one line to stderr.
@@ -147,6 +158,12 @@ fn run_plan(args: &PlanArgs) -> Result<(), Failure> {
         scenario.strategy = match s {
             StrategyArg::Feedback => Strategy::Feedback,
             StrategyArg::Shooting => Strategy::Shooting,
+        };
+    }
+    if let Some(s) = args.solver {
+        scenario.solver = match s {
+            SolverArg::Structured => SolverKind::Structured,
+            SolverArg::Clarabel => SolverKind::Clarabel,
         };
     }
     let plan = scenario.plan().map_err(|e| core_failure(&origin, e))?;

@@ -18,8 +18,9 @@ pub fn plan_table(scenario: &Scenario, plan: &Plan) -> Result<String> {
     let name = scenario.name.as_deref().unwrap_or("scenario");
     let _ = writeln!(
         s,
-        "{name}: {} strategy, {n} burns per orbit ({:.4} deg apart), {} correction orbit(s)\n",
+        "{name}: {} strategy, {} solver, {n} burns per orbit ({:.4} deg apart), {} correction orbit(s)\n",
         strategy_name(scenario.strategy),
+        scenario.solver.as_str(),
         scenario.burn_spacing.to_degrees(),
         plan.revolutions.len()
     );

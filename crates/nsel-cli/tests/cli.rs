@@ -149,6 +149,42 @@ fn scenario_files_csv_output_file_and_plots() {
 }
 
 #[test]
+fn solver_flag_and_key_select_the_back_end() {
+    let json = |args: &[&str]| -> serde_json::Value {
+        serde_json::from_str(&stdout(&nsel(args))).unwrap()
+    };
+    let s = json(&["plan", "--example", "3", "--format", "json"]);
+    let c = json(&[
+        "plan",
+        "--example",
+        "3",
+        "--solver",
+        "clarabel",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(
+        (s["solver"].as_str(), c["solver"].as_str()),
+        (Some("structured"), Some("clarabel"))
+    );
+    let (ts, tc) = (
+        s["total_dv_m_s"].as_f64().unwrap(),
+        c["total_dv_m_s"].as_f64().unwrap(),
+    );
+    assert!((ts - tc).abs() <= 1e-9 * tc, "{ts} vs {tc}");
+    let path = scratch("clarabel.toml");
+    std::fs::write(
+        &path,
+        GOOD.replace("revolutions = 2", "revolutions = 2\nsolver = \"clarabel\""),
+    )
+    .unwrap();
+    assert_eq!(
+        json(&["plan", path.to_str().unwrap(), "--format", "json"])["solver"],
+        "clarabel"
+    );
+}
+
+#[test]
 fn strategy_flag_overrides_the_file() {
     let o = nsel(&[
         "plan",

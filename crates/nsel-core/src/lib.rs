@@ -38,6 +38,8 @@ pub mod validation;
 pub use elements::{CartesianState, ClassicalElements, NonsingularElements};
 pub use error::{Error, Result, SolverStatus};
 pub use frames::{FrameVector, Hill, HillFrame, HillState, Inertial};
+/// The linear-algebra crate of the public API (matrices such as B are `nalgebra` types).
+pub use nalgebra;
 
 /// Earth's gravitational parameter, m^3/s^2 (the paper's 398600.4418 km^3/s^2).
 pub const MU_EARTH: f64 = 3.986_004_418e14;

@@ -71,6 +71,30 @@ pub(crate) fn rows<const K: usize>(
     Ok((rows, shape))
 }
 
+/// A 2-D array with `n_rows` rows, as a (column-major) nalgebra matrix.
+pub(crate) fn matrix(
+    ob: &Bound<'_, PyAny>,
+    name: &str,
+    n_rows: usize,
+) -> PyResult<nsel_core::nalgebra::DMatrix<f64>> {
+    let array = read(ob, name)?;
+    let view = array.as_array();
+    match view.shape() {
+        [r, c] if *r == n_rows => {
+            let cols = *c;
+            Ok(nsel_core::nalgebra::DMatrix::from_fn(
+                n_rows,
+                cols,
+                |i, j| view[[i, j]],
+            ))
+        }
+        other => Err(invalid_input(format!(
+            "{name} must have shape ({n_rows}, m), got {}",
+            shape_text(other)
+        ))),
+    }
+}
+
 /// A vector of shape exactly (K,).
 pub(crate) fn vector<const K: usize>(ob: &Bound<'_, PyAny>, name: &str) -> PyResult<[f64; K]> {
     vector_of(ob, name, &[K]).map(|v| std::array::from_fn(|j| v[j]))

@@ -32,6 +32,7 @@ fn nsel_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(linear::control_matrix, m)?)?;
     m.add_function(wrap_pyfunction!(linear::linear_map_accuracy, m)?)?;
     m.add_function(wrap_pyfunction!(planning::plan, m)?)?;
+    m.add_function(wrap_pyfunction!(planning::solve_impulses, m)?)?;
     m.add_class::<planning::PyScenario>()?;
     m.add_class::<planning::PyPlan>()?;
     m.add_class::<linear::PyAccuracyReport>()?;

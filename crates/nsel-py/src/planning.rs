@@ -5,7 +5,7 @@ use std::f64::consts::PI;
 use std::path::PathBuf;
 
 use nsel_core::plan::feedback::MAX_BURNS;
-use nsel_core::plan::{ElementErrors, Plan, Strategy, TargetElements, burn_count};
+use nsel_core::plan::{ElementErrors, Plan, SolverKind, Strategy, TargetElements, burn_count};
 use nsel_core::{CartesianState, MU_EARTH};
 use nsel_scenario::report::{plan_json, plan_report, strategy_name};
 use nsel_scenario::{Initial, Scenario};
@@ -14,13 +14,21 @@ use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
 use pyo3::types::PyDict;
 
-use crate::arrays::{StateArrays, int_out, matrix_out, vec_out, vector, vector_of};
+use crate::arrays::{StateArrays, int_out, matrix, matrix_out, vec_out, vector, vector_of};
 use crate::elements::classical;
 use crate::errors::{CoreError, CoreResultExt, invalid_input, scenario_error};
 
 /// Degrees to radians, written as the scenario files are read (`spacing_deg * DEG`), so the same
 /// spacing in degrees gives the same radians bit for bit.
 const DEG: f64 = PI / 180.0;
+
+fn parse_solver(s: &str) -> PyResult<SolverKind> {
+    SolverKind::parse(s).ok_or_else(|| {
+        invalid_input(format!(
+            "unknown solver {s:?}: use \"structured\" or \"clarabel\""
+        ))
+    })
+}
 
 fn parse_strategy(s: &str) -> PyResult<Strategy> {
     nsel_scenario::parse_strategy(s).ok_or_else(|| {
@@ -73,7 +81,9 @@ pub(crate) struct PyScenario {
 }
 
 impl PyScenario {
-    /// A validated scenario from arrays, as `Scenario(...)`.
+    /// A validated scenario from arrays, as `Scenario(...)`; the parameters are the Python
+    /// keyword arguments, one for one.
+    #[allow(clippy::too_many_arguments)]
     pub(crate) fn build(
         initial: &Bound<'_, PyAny>,
         target: &Bound<'_, PyAny>,
@@ -81,6 +91,7 @@ impl PyScenario {
         revolutions: i64,
         mu: f64,
         strategy: &str,
+        solver: &str,
         name: Option<String>,
     ) -> PyResult<Self> {
         if !mu.is_finite() || mu <= 0.0 {
@@ -121,6 +132,7 @@ impl PyScenario {
                 burn_spacing,
                 revolutions,
                 strategy: parse_strategy(strategy)?,
+                solver: parse_solver(solver)?,
             },
         })
     }
@@ -143,7 +155,8 @@ impl PyScenario {
 #[pymethods]
 impl PyScenario {
     #[new]
-    #[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback", name = None))]
+    #[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback", solver = "structured", name = None))]
+    #[allow(clippy::too_many_arguments)]
     fn new(
         initial: &Bound<'_, PyAny>,
         target: &Bound<'_, PyAny>,
@@ -151,6 +164,7 @@ impl PyScenario {
         revolutions: i64,
         mu: f64,
         strategy: &str,
+        solver: &str,
         name: Option<String>,
     ) -> PyResult<Self> {
         Self::build(
@@ -160,6 +174,7 @@ impl PyScenario {
             revolutions,
             mu,
             strategy,
+            solver,
             name,
         )
     }
@@ -207,6 +222,16 @@ impl PyScenario {
         Ok(Self {
             inner: Scenario {
                 strategy: parse_strategy(strategy)?,
+                ..self.inner.clone()
+            },
+        })
+    }
+
+    /// The same scenario with another solver ("structured" or "clarabel").
+    fn with_solver(&self, solver: &str) -> PyResult<Self> {
+        Ok(Self {
+            inner: Scenario {
+                solver: parse_solver(solver)?,
                 ..self.inner.clone()
             },
         })
@@ -263,6 +288,12 @@ impl PyScenario {
     #[getter]
     fn strategy(&self) -> &'static str {
         strategy_name(self.inner.strategy)
+    }
+
+    /// "structured" or "clarabel".
+    #[getter]
+    fn solver(&self) -> &'static str {
+        self.inner.solver.as_str()
     }
 
     /// The initial inertial state (r [m], v [m/s]), each (3,).
@@ -613,7 +644,8 @@ impl PyPlan {
 /// SolverError
 ///     The conic solver failed; ShootingError if shooting did not converge.
 #[pyfunction]
-#[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback"))]
+#[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback", solver = "structured"))]
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn plan(
     py: Python<'_>,
     initial: &Bound<'_, PyAny>,
@@ -622,6 +654,7 @@ pub(crate) fn plan(
     revolutions: i64,
     mu: f64,
     strategy: &str,
+    solver: &str,
 ) -> PyResult<PyPlan> {
     PyScenario::build(
         initial,
@@ -630,7 +663,59 @@ pub(crate) fn plan(
         revolutions,
         mu,
         strategy,
+        solver,
         None,
     )?
     .run(py)
+}
+
+/// The burns, their cost and its certified lower bound: `(dv (N, 3), cost, lower_bound)`.
+type ImpulsesOut<'py> = (Bound<'py, PyArray2<f64>>, f64, f64);
+
+/// Solves min sum_j ||dv_j|| s.t. B dv = de (Eq 92) for your own B.
+///
+/// Parameters
+/// ----------
+/// b : array_like, (5, 3N)
+///     Control matrix (Eq 90): column block [:, 3j:3j+3] maps burn j's dv (radial, in-track,
+///     cross-track) [m/s] to the change in (a [m], xi, eta, zeta, psi).
+/// de : array_like, (5,)
+///     Required change in (a [m], xi, eta, zeta, psi).
+/// solver : {"structured", "clarabel"}, optional
+///     The back end (default "structured").
+///
+/// Returns
+/// -------
+/// dv : numpy.ndarray of float64, (N, 3)
+///     The burns, m/s.
+/// cost : float
+///     sum_j ||dv_j||, m/s.
+/// lower_bound : float
+///     A certified lower bound on the optimal cost (the dual objective), m/s.
+///
+/// Raises
+/// ------
+/// InvalidInputError
+///     Wrong shapes, non-finite values, unknown solver.
+/// InfeasibleError
+///     de is outside the range of B.
+/// SolverError
+///     The solver failed.
+#[pyfunction]
+#[pyo3(signature = (b, de, solver = "structured"))]
+pub(crate) fn solve_impulses<'py>(
+    py: Python<'py>,
+    b: &Bound<'py, PyAny>,
+    de: &Bound<'py, PyAny>,
+    solver: &str,
+) -> PyResult<ImpulsesOut<'py>> {
+    let b = matrix(b, "b", 5)?;
+    let de = nsel_core::nalgebra::Vector5::from(vector::<5>(de, "de")?);
+    let kind = parse_solver(solver)?;
+    let solution = py
+        .detach(move || nsel_core::plan::solve_impulses(&b, &de, kind))
+        .py()?;
+    let n = solution.dv.len();
+    let dv = matrix_out(py, n, 3, |i, j| solution.dv[i][j]);
+    Ok((dv, solution.cost, solution.lower_bound))
 }

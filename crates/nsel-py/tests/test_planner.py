@@ -257,10 +257,10 @@ def test_bad_input_is_a_typed_error(case: str) -> None:
 
 def test_planning_releases_the_interpreter() -> None:
     """While a plan runs in a thread, the main thread keeps running Python code."""
-    # Example 3 with shooting and a burn every 0.5 deg: long enough to see (0.3 s released, more in
-    # a debug build).
+    # Example 3 with shooting, a burn every 0.5 deg and the Clarabel back end: long enough to see
+    # (about 0.3 s; the structured solver takes a few milliseconds).
     initial, target, _, _ = FILE_ARGS[3]
-    scenario = nsel.Scenario(initial, target, 0.5, 1, strategy="shooting")
+    scenario = nsel.Scenario(initial, target, 0.5, 1, strategy="shooting", solver="clarabel")
     start = time.perf_counter()
     scenario.plan()
     alone = time.perf_counter() - start
@@ -290,3 +290,38 @@ def test_plans_in_threads_are_independent() -> None:
     for t in threads:
         t.join()
     assert len(results) == 4 and len(set(results)) == 1
+
+
+def test_solve_impulses_matches_across_solvers() -> None:
+    """Mirrors tests/structured.rs: the low-level API with both back ends on Example 3's first orbit."""
+    deg = np.pi / 180
+    n0 = nsel.nonsingular_from_classical([42164e3, 0.2, 10 * deg, 0, 0, 0])
+    nt = nsel.nonsingular_from_classical([42164.1e3, 0.21, 10.1 * deg, 0.1 * deg, 0.1 * deg, 0])
+    b = nsel.control_matrix(n0, 5 * deg)
+    de = (nt - n0)[:5]
+    dv_s, cost_s, lb_s = nsel.solve_impulses(b, de, solver="structured")
+    dv_c, cost_c, lb_c = nsel.solve_impulses(b, de, solver="clarabel")
+    assert dv_s.shape == (72, 3) and dv_c.shape == (72, 3)
+    assert abs(cost_s - cost_c) <= 1e-8 * cost_c
+    assert lb_s <= cost_s and (cost_s - lb_s) <= 1e-10 * cost_s
+    d = 1 / np.abs(b).max(axis=1)
+    assert np.abs(d * (b @ dv_s.ravel() - de)).max() <= 1e-12 * np.abs(d * de).max()
+    assert np.isclose(np.linalg.norm(dv_s, axis=1).sum(), cost_s, rtol=1e-14)
+
+
+def test_solver_selection_and_errors() -> None:
+    scenario = nsel.Scenario.paper_example(2)
+    assert scenario.solver == "structured"
+    a = scenario.plan().total_dv
+    b = scenario.with_solver("clarabel").plan().total_dv
+    assert abs(a - b) <= 1e-9 * b
+    assert scenario.with_solver("clarabel").plan().to_dict()["solver"] == "clarabel"
+    with pytest.raises(nsel.InvalidInputError):
+        scenario.with_solver("gurobi")
+    with pytest.raises(nsel.InvalidInputError):
+        nsel.solve_impulses(np.zeros((4, 6)), np.zeros(5))
+    with pytest.raises(nsel.InvalidInputError):
+        nsel.solve_impulses(np.zeros((5, 7)), np.zeros(5))
+    b1 = nsel.control_matrix(nsel.nonsingular_from_classical([42164e3, 0.1, 0.2, 0.3, 0.2, 0]), 2 * np.pi)
+    with pytest.raises(nsel.InfeasibleError):
+        nsel.solve_impulses(b1, [100.0, 1e-3, 1e-3, 1e-4, 1e-4])

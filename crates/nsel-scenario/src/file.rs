@@ -57,4 +57,5 @@ pub(crate) struct PlanTable {
     pub burn_spacing_deg: Option<f64>,
     pub revolutions: Option<i64>,
     pub strategy: Option<String>,
+    pub solver: Option<String>,
 }

@@ -16,6 +16,8 @@ pub struct PlanReport {
     pub name: Option<String>,
     /// "feedback" or "shooting".
     pub strategy: &'static str,
+    /// "structured" or "clarabel".
+    pub solver: &'static str,
     /// Gravitational parameter, km^3/s^2.
     pub mu_km3_s2: f64,
     /// Burn spacing, deg.
@@ -156,6 +158,7 @@ pub fn plan_report(scenario: &Scenario, plan: &Plan) -> nsel_core::Result<PlanRe
     Ok(PlanReport {
         name: scenario.name.clone(),
         strategy: strategy_name(scenario.strategy),
+        solver: scenario.solver.as_str(),
         mu_km3_s2: scenario.mu * 1e-9,
         burn_spacing_deg: scenario.burn_spacing * DEG,
         burns_per_revolution: nsel_core::plan::burn_count(scenario.burn_spacing)?,

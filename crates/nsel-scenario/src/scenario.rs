@@ -2,7 +2,7 @@ use std::path::{Path, PathBuf};
 
 use nsel_core::plan::examples::paper_example;
 use nsel_core::plan::feedback::MAX_BURNS;
-use nsel_core::plan::{Plan, PlanConfig, Strategy, TargetElements, burn_count, plan};
+use nsel_core::plan::{Plan, PlanConfig, SolverKind, Strategy, TargetElements, burn_count, plan};
 use nsel_core::{CartesianState, ClassicalElements, MU_EARTH};
 
 use crate::ScenarioError;
@@ -34,6 +34,8 @@ pub struct Scenario {
     pub revolutions: usize,
     /// Feedback or shooting.
     pub strategy: Strategy,
+    /// The SOCP back end.
+    pub solver: SolverKind,
 }
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
@@ -89,6 +91,7 @@ impl Scenario {
             burn_spacing: s.burn_spacing,
             revolutions: s.revolutions,
             strategy: Strategy::Feedback,
+            solver: SolverKind::default(),
         })
     }
 
@@ -110,6 +113,7 @@ impl Scenario {
             ..PlanConfig::new(self.burn_spacing, self.revolutions)
         }
         .with_strategy(self.strategy)
+        .with_solver(self.solver)
     }
 
     /// Plans and executes the scenario.
@@ -205,7 +209,7 @@ impl Builder {
         let plan = file
             .plan
             .ok_or_else(|| self.key_error("plan", "missing table [plan]"))?;
-        let (burn_spacing, revolutions, strategy) = self.plan(&plan)?;
+        let (burn_spacing, revolutions, strategy, solver) = self.plan(&plan)?;
         Ok(Scenario {
             name: file.name,
             mu,
@@ -214,6 +218,7 @@ impl Builder {
             burn_spacing,
             revolutions,
             strategy,
+            solver,
         })
     }
 
@@ -323,7 +328,7 @@ impl Builder {
             .map_err(|e| self.value_error("change", format!("the target it gives is invalid: {e}")))
     }
 
-    fn plan(&self, p: &PlanTable) -> Result<(f64, usize, Strategy), ScenarioError> {
+    fn plan(&self, p: &PlanTable) -> Result<(f64, usize, Strategy, SolverKind), ScenarioError> {
         let spacing_deg = self.required("plan.burn_spacing_deg", p.burn_spacing_deg)?;
         let burns = burn_count(spacing_deg * DEG)
             .map_err(|e| self.value_error("plan.burn_spacing_deg", e.to_string()))?;
@@ -352,6 +357,15 @@ impl Builder {
                 )
             })?,
         };
-        Ok((spacing_deg * DEG, revolutions, strategy))
+        let solver = match &p.solver {
+            None => SolverKind::default(),
+            Some(s) => SolverKind::parse(s).ok_or_else(|| {
+                self.value_error(
+                    "plan.solver",
+                    format!("unknown solver {s:?}: use \"structured\" or \"clarabel\""),
+                )
+            })?,
+        };
+        Ok((spacing_deg * DEG, revolutions, strategy, solver))
     }
 }

@@ -25,8 +25,8 @@ pub struct ClarabelOptions {
 impl Default for ClarabelOptions {
     fn default() -> Self {
         Self {
-            tol_gap: 1e-9,
-            tol_feas: 1e-9,
+            tol_gap: 1e-10,
+            tol_feas: 1e-10,
             max_iter: 200,
         }
     }
@@ -79,7 +79,7 @@ pub fn solve_clarabel(
         .collect();
     // Clarabel's dual objective is -b.z; with b = (de', 0) the multiplier is p = -z[..5].
     let p = -Vector5::from_column_slice(&z[..5]);
-    Ok(problem.finish(&v, &p, status, iterations))
+    problem.finish(&v, &p, status, iterations)
 }
 
 /// Runs Clarabel on a conic program; returns (x, z, status, iterations).

@@ -22,9 +22,9 @@ use crate::elements::validate_mu;
 use crate::frames::{FrameVector, Hill, HillFrame, Inertial};
 use crate::kepler::propagate_to_true_longitude;
 use crate::math::{require_finite, wrap_pi};
-use crate::plan::clarabel_backend::{ClarabelOptions, solve_clarabel};
 use crate::plan::control::{burn_count, burn_longitudes, control_matrix};
 use crate::plan::problem::{ImpulseProblem, ImpulseSolution};
+use crate::plan::solve::{SolverKind, SolverOptions, solve};
 use crate::plan::target::TargetElements;
 use crate::{
     CartesianState, ClassicalElements, Error, MU_EARTH, NonsingularElements, Result, SolverStatus,
@@ -80,13 +80,13 @@ pub struct PlanConfig {
     pub strategy: Strategy,
     /// Stopping rule of the shooting strategy.
     pub shooting: ShootingOptions,
-    /// Clarabel tolerances.
-    pub clarabel: ClarabelOptions,
+    /// The SOCP back end and its tolerances.
+    pub solver: SolverOptions,
 }
 
 impl PlanConfig {
     /// A configuration with the given spacing (rad) and revolutions: Earth's mu, the feedback
-    /// strategy, history samples every 5 deg at most, default tolerances.
+    /// strategy, the structured solver, history samples every 5 deg at most, default tolerances.
     pub fn new(burn_spacing: f64, revolutions: usize) -> Self {
         Self {
             burn_spacing,
@@ -95,13 +95,21 @@ impl PlanConfig {
             history_step: 5.0 * PI / 180.0,
             strategy: Strategy::Feedback,
             shooting: ShootingOptions::default(),
-            clarabel: ClarabelOptions::default(),
+            solver: SolverOptions::default(),
         }
     }
 
     /// The same configuration with another strategy.
     pub fn with_strategy(self, strategy: Strategy) -> Self {
         Self { strategy, ..self }
+    }
+
+    /// The same configuration with another solver (default tolerances).
+    pub fn with_solver(self, kind: SolverKind) -> Self {
+        Self {
+            solver: SolverOptions::new(kind),
+            ..self
+        }
     }
 }
 
@@ -341,9 +349,16 @@ fn correction_orbit(
         Strategy::Shooting => config.shooting.max_iterations.max(1),
     };
     let mut iterations = 0;
+    let mut warm_start = None;
     loop {
         iterations += 1;
-        let solution = solve_clarabel(&ImpulseProblem::new(&b, &commanded)?, &config.clarabel)?;
+        // Each shooting iteration re-solves the same B with a nearby de: warm-start from its dual.
+        let solution = solve(
+            &ImpulseProblem::new(&b, &commanded)?,
+            &config.solver,
+            warm_start.as_ref(),
+        )?;
+        warm_start = Some(solution.dual);
         let flown = fly(flight, revolution, &longitudes, &solution.dv, config)?;
         let residual = target.error_from(&flown.state.to_nonsingular(mu)?);
         let converged = residual[0].abs() < config.shooting.tol_a

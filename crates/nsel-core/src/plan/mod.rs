@@ -3,25 +3,31 @@
 //! * [`control`]: burn longitudes (Eq 95) and the control matrix B (Eqs 70-90);
 //! * [`problem`]: the minimum-fuel problem of Eq (92), `min sum ||dv_j|| s.t. B dv = de`, its scaling,
 //!   its certificate, and its alloc-only conic formulation (no solver dependency);
-//! * [`clarabel_backend`] (feature `clarabel`): the Clarabel back end;
+//! * [`structured`]: the structured active-set interior-point back end (no_std, the default);
+//! * [`clarabel_backend`] (feature `clarabel`): the Clarabel back end, the reference;
+//! * [`solve`]: the choice of back end, and [`solve_impulses`] for your own B;
 //! * [`feedback`]: correction orbits planned from the executed state, executed exactly.
+//!
+//! Everything but the Clarabel back end builds without `std` (`--no-default-features --features
+//! libm`), the whole planner included.
 
 pub mod control;
 pub mod examples;
+pub mod feedback;
 pub mod problem;
+pub mod solve;
+pub mod structured;
+pub mod target;
 
 #[cfg(feature = "clarabel")]
 pub mod clarabel_backend;
-#[cfg(feature = "clarabel")]
-pub mod feedback;
-pub mod target;
 
 pub use control::{burn_count, burn_longitudes, control_matrix};
-pub use problem::{Cone, ConicProgram, ImpulseProblem, ImpulseSolution};
-
-#[cfg(feature = "clarabel")]
 pub use feedback::{
     Burn, ElementErrors, HistorySample, Plan, PlanConfig, RevolutionReport, ShootingOptions,
     Strategy, plan,
 };
+pub use problem::{Cone, ConicProgram, ImpulseProblem, ImpulseSolution};
+pub use solve::{SolverKind, SolverOptions, solve, solve_impulses};
+pub use structured::{StructuredOptions, solve_structured};
 pub use target::TargetElements;

@@ -16,9 +16,9 @@
 
 use alloc::vec::Vec;
 
-use nalgebra::{DMatrix, DVector, Matrix5, SymmetricEigen, Vector3, Vector5};
+use nalgebra::{DMatrix, Matrix5, SymmetricEigen, Vector5};
 
-use crate::math::sqrt;
+use crate::math::{require_finite_result, sqrt};
 use crate::{Error, Result, SolverStatus};
 
 /// Relative size below which an eigenvalue of `B B^T` counts as zero (the direction is unreachable).
@@ -124,19 +124,34 @@ impl ImpulseProblem {
                 got: b.ncols(),
             });
         }
-        if let Some(&value) = b.iter().find(|x| !x.is_finite()) {
-            return Err(Error::NonFinite { field: "B", value });
-        }
         if let Some(&value) = de.iter().find(|x| !x.is_finite()) {
             return Err(Error::NonFinite { field: "de", value });
         }
+        // One pass for finiteness and the row maxima, one to scale (B is column-major, 5 rows).
+        let mut row_max = [0.0f64; 5];
+        for col in b.as_slice().chunks_exact(5) {
+            for (m, &x) in row_max.iter_mut().zip(col) {
+                if !x.is_finite() {
+                    return Err(Error::NonFinite {
+                        field: "B",
+                        value: x,
+                    });
+                }
+                *m = m.max(x.abs());
+            }
+        }
         let row_scale = Vector5::from_fn(|i, _| {
-            let m = b.row(i).amax();
-            if m > 0.0 { 1.0 / m } else { 1.0 }
+            if row_max[i] > 0.0 {
+                1.0 / row_max[i]
+            } else {
+                1.0
+            }
         });
         let mut scaled = b.clone();
-        for i in 0..5 {
-            scaled.row_mut(i).scale_mut(row_scale[i]);
+        for col in scaled.as_mut_slice().chunks_exact_mut(5) {
+            for (x, d) in col.iter_mut().zip(row_scale.iter()) {
+                *x *= d;
+            }
         }
         let de_rows = de.component_mul(&row_scale);
         let velocity_scale = de_rows.amax();
@@ -275,6 +290,9 @@ impl ImpulseProblem {
     /// Turns a solver's equilibrated primal `v` (3N values) and dual `p` (5 values, with the sign
     /// convention `p . de'` = dual objective) into an [`ImpulseSolution`] in the caller's units.
     ///
+    /// # Errors
+    /// [`Error::NonFiniteResult`] if the unscaled solution overflows (de near f64::MAX).
+    ///
     /// The primal is projected onto `B' v = de'` (least-norm correction), the cost is recomputed
     /// from it, and the lower bound is recomputed from p alone after scaling p into the dual
     /// feasible set, so the certificate does not rely on the solver's own accounting.
@@ -284,48 +302,66 @@ impl ImpulseProblem {
         p: &Vector5<f64>,
         status: SolverStatus,
         iterations: u32,
-    ) -> ImpulseSolution {
-        let n = self.burns();
-        let mut v = DVector::from_column_slice(v);
-        let residual_before = self.de - &self.b * &v;
-        let correction = self.b.tr_mul(&self.gram_pseudo_inverse(&residual_before));
-        v += correction;
-        let constraint_residual = {
-            let r = self.de - &self.b * &v;
-            let norm = self.de.norm();
-            if norm > 0.0 {
-                r.norm() / norm
-            } else {
-                r.norm()
-            }
-        };
+    ) -> Result<ImpulseSolution> {
+        let mut v = v.to_vec();
+        let correction = self.gram_pseudo_inverse(&(self.de - self.times(&v)));
+        // One pass: apply the least-norm correction B'^T w, and gather B'v, the cost and the
+        // largest ||B'_j^T p|| (the dual feasibility of p).
+        let mut bv = Vector5::zeros();
+        let mut cost_scaled = 0.0;
         let mut worst: f64 = 0.0;
-        for j in 0..n {
-            let bj = self.b.columns(3 * j, 3);
-            worst = worst.max(bj.tr_mul(p).norm());
+        for (burn, vj) in self
+            .b
+            .as_slice()
+            .chunks_exact(15)
+            .zip(v.chunks_exact_mut(3))
+        {
+            let mut dual_norm2 = 0.0;
+            for (col, x) in burn.chunks_exact(5).zip(vj.iter_mut()) {
+                let col = Vector5::from_column_slice(col);
+                *x += col.dot(&correction);
+                bv += col * *x;
+                let g = col.dot(p);
+                dual_norm2 += g * g;
+            }
+            cost_scaled += sqrt(vj[0] * vj[0] + vj[1] * vj[1] + vj[2] * vj[2]);
+            worst = worst.max(dual_norm2);
         }
+        let worst = sqrt(worst);
+        let constraint_residual = {
+            let (r, norm) = ((self.de - bv).norm(), self.de.norm());
+            if norm > 0.0 { r / norm } else { r }
+        };
         let p_feasible = if worst > 1.0 { p / worst } else { *p };
         let sigma = self.velocity_scale;
-        let dv: Vec<[f64; 3]> = (0..n)
-            .map(|j| {
-                let x = Vector3::new(v[3 * j], v[3 * j + 1], v[3 * j + 2]) * sigma;
-                [x.x, x.y, x.z]
-            })
+        let dv: Vec<[f64; 3]> = v
+            .chunks_exact(3)
+            .map(|x| [x[0] * sigma, x[1] * sigma, x[2] * sigma])
             .collect();
-        let cost = dv
-            .iter()
-            .map(|d| sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]))
-            .sum();
+        // The cost from the scaled burns: sigma * sum ||v_j|| cannot overflow where dv does not.
+        let cost = sigma * cost_scaled;
         let dual = p_feasible.component_mul(&self.row_scale);
-        ImpulseSolution {
+        let lower_bound = sigma * p_feasible.dot(&self.de);
+        let totals = [cost, lower_bound];
+        require_finite_result("the impulse solution", dv.iter().flatten().chain(&totals))?;
+        Ok(ImpulseSolution {
             dv,
             cost,
-            lower_bound: sigma * p_feasible.dot(&self.de),
+            lower_bound,
             dual: [dual[0], dual[1], dual[2], dual[3], dual[4]],
             constraint_residual,
             status,
             iterations,
+        })
+    }
+
+    /// `B' v` for a scaled primal `v` (3N values).
+    fn times(&self, v: &[f64]) -> Vector5<f64> {
+        let mut out = Vector5::zeros();
+        for (col, x) in self.b.as_slice().chunks_exact(5).zip(v) {
+            out += Vector5::from_column_slice(col) * *x;
         }
+        out
     }
 
     /// `(B' B'^T)^+ r` on the reachable subspace.
@@ -343,19 +379,25 @@ impl ImpulseProblem {
     }
 }
 
-/// `B B^T` (5 x 5).
+/// `B B^T` (5 x 5), one pass over the columns.
 fn gram_matrix(b: &DMatrix<f64>) -> Matrix5<f64> {
-    let mut m = Matrix5::zeros();
-    for col in b.column_iter() {
+    let mut upper = [0.0f64; 15];
+    for col in b.as_slice().chunks_exact(5) {
+        let mut k = 0;
         for i in 0..5 {
-            for k in i..5 {
-                m[(i, k)] += col[i] * col[k];
+            for j in i..5 {
+                upper[k] += col[i] * col[j];
+                k += 1;
             }
         }
     }
+    let mut m = Matrix5::zeros();
+    let mut k = 0;
     for i in 0..5 {
-        for k in 0..i {
-            m[(i, k)] = m[(k, i)];
+        for j in i..5 {
+            m[(i, j)] = upper[k];
+            m[(j, i)] = upper[k];
+            k += 1;
         }
     }
     m

@@ -43,6 +43,7 @@ from nsel._nsel import (
     nonsingular_from_cartesian,
     nonsingular_from_classical,
     plan,
+    solve_impulses,
 )
 
 __all__ = [
@@ -71,4 +72,5 @@ __all__ = [
     "nonsingular_from_cartesian",
     "nonsingular_from_classical",
     "plan",
+    "solve_impulses",
 ]

@@ -10,6 +10,7 @@ from numpy.typing import ArrayLike, NDArray
 _F64: TypeAlias = NDArray[np.float64]
 _I64: TypeAlias = NDArray[np.int64]
 _Strategy: TypeAlias = Literal["feedback", "shooting"]
+_Solver: TypeAlias = Literal["structured", "clarabel"]
 
 __all__ = [
     "MU_EARTH",
@@ -37,6 +38,7 @@ __all__ = [
     "nonsingular_from_cartesian",
     "nonsingular_from_classical",
     "plan",
+    "solve_impulses",
 ]
 
 __version__: Final[str]
@@ -133,6 +135,7 @@ class Scenario:
         revolutions: int,
         mu: float = ...,
         strategy: _Strategy = "feedback",
+        solver: _Solver = "structured",
         name: str | None = None,
     ) -> Scenario: ...
     @staticmethod
@@ -140,6 +143,7 @@ class Scenario:
     @staticmethod
     def paper_example(k: int) -> Scenario: ...
     def with_strategy(self, strategy: _Strategy) -> Scenario: ...
+    def with_solver(self, solver: _Solver) -> Scenario: ...
     def plan(self) -> Plan: ...
     @property
     def name(self) -> str | None: ...
@@ -153,6 +157,8 @@ class Scenario:
     def revolutions(self) -> int: ...
     @property
     def strategy(self) -> _Strategy: ...
+    @property
+    def solver(self) -> _Solver: ...
     @property
     def initial_state(self) -> tuple[_F64, _F64]: ...
     @property
@@ -226,4 +232,6 @@ def plan(
     revolutions: int,
     mu: float = ...,
     strategy: _Strategy = "feedback",
+    solver: _Solver = "structured",
 ) -> Plan: ...
+def solve_impulses(b: ArrayLike, de: ArrayLike, solver: _Solver = "structured") -> tuple[_F64, float, float]: ...

@@ -1,0 +1,114 @@
+//! The choice of back end for the impulse SOCP of Eq (92), and the low-level entry point for
+//! callers with their own B.
+
+use nalgebra::{DMatrix, Vector5};
+
+use crate::Result;
+#[cfg(feature = "clarabel")]
+use crate::plan::clarabel_backend::{ClarabelOptions, solve_clarabel};
+use crate::plan::problem::{ImpulseProblem, ImpulseSolution};
+use crate::plan::structured::{StructuredOptions, solve_structured};
+
+/// Which solver handles the SOCP.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum SolverKind {
+    /// The structured active-set interior-point solver of [`crate::plan::structured`] (no_std; the
+    /// default). It agrees with Clarabel to 1e-8 relative in cost and certifies a gap <= 1e-10.
+    #[default]
+    Structured,
+    /// Clarabel, the general conic solver (feature `clarabel`): the reference.
+    #[cfg(feature = "clarabel")]
+    Clarabel,
+}
+
+impl SolverKind {
+    /// The name used in scenario files, the CLI and Python: `"structured"` or `"clarabel"`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::Structured => "structured",
+            #[cfg(feature = "clarabel")]
+            Self::Clarabel => "clarabel",
+        }
+    }
+
+    /// Parses a name of [`SolverKind::as_str`]; `None` for an unknown name (or `"clarabel"` in a
+    /// build without the feature).
+    pub fn parse(name: &str) -> Option<Self> {
+        match name {
+            "structured" => Some(Self::Structured),
+            #[cfg(feature = "clarabel")]
+            "clarabel" => Some(Self::Clarabel),
+            _ => None,
+        }
+    }
+}
+
+/// The back end and its tolerances.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SolverOptions {
+    /// Which solver.
+    pub kind: SolverKind,
+    /// Settings of the structured solver.
+    pub structured: StructuredOptions,
+    /// Settings of Clarabel.
+    #[cfg(feature = "clarabel")]
+    pub clarabel: ClarabelOptions,
+}
+
+impl SolverOptions {
+    /// Default tolerances for the given solver.
+    pub fn new(kind: SolverKind) -> Self {
+        Self {
+            kind,
+            ..Self::default()
+        }
+    }
+}
+
+/// Solves an equilibrated problem with the chosen back end. `warm_start` is the `dual` of a
+/// previous, similar solution; the structured solver uses it to seed its working set, Clarabel
+/// ignores it.
+///
+/// # Errors
+/// [`crate::Error::Infeasible`] when de is out of reach; [`crate::Error::Solver`] on any other
+/// failure of the solver.
+pub fn solve(
+    problem: &ImpulseProblem,
+    options: &SolverOptions,
+    warm_start: Option<&[f64; 5]>,
+) -> Result<ImpulseSolution> {
+    match options.kind {
+        SolverKind::Structured => solve_structured(problem, &options.structured, warm_start),
+        #[cfg(feature = "clarabel")]
+        SolverKind::Clarabel => solve_clarabel(problem, &options.clarabel),
+    }
+}
+
+/// `min sum_j ||dv_j||  s.t.  B dv = de` (Eq 92) for your own B (5 x 3N, columns per burn in the
+/// local radial / in-track / cross-track frame, m/s) and de (a [m], xi, eta, zeta, psi).
+///
+/// # Errors
+/// [`crate::Error::Dimension`] or [`crate::Error::NonFinite`] for bad input, then as [`solve`].
+///
+/// # Examples
+/// ```
+/// use nsel_core::plan::{SolverKind, control_matrix, solve_impulses};
+/// use nsel_core::{ClassicalElements, MU_EARTH};
+/// let n = ClassicalElements::new(42_164e3, 0.01, 0.1, 0.0, 0.0, 0.0)?.to_nonsingular()?;
+/// let b = control_matrix(&n, 30f64.to_radians(), MU_EARTH)?;
+/// let de = nalgebra::Vector5::new(100.0, 1e-4, -2e-4, 1e-5, 0.0);
+/// let sol = solve_impulses(&b, &de, SolverKind::Structured)?;
+/// assert!(sol.cost >= sol.lower_bound && sol.relative_gap() < 1e-9);
+/// # Ok::<(), nsel_core::Error>(())
+/// ```
+pub fn solve_impulses(
+    b: &DMatrix<f64>,
+    de: &Vector5<f64>,
+    solver: SolverKind,
+) -> Result<ImpulseSolution> {
+    solve(
+        &ImpulseProblem::new(b, de)?,
+        &SolverOptions::new(solver),
+        None,
+    )
+}

@@ -1,0 +1,284 @@
+//! The structured back end of the impulse SOCP (Eq 92) against Clarabel: random orbits and
+//! element changes, the paper's three examples, infeasibility, warm starts, degenerate and trivial
+//! problems.
+mod common;
+
+use common::*;
+use nalgebra::{DMatrix, DVector, Vector5};
+use nsel::plan::clarabel_backend::{ClarabelOptions, solve_clarabel};
+use nsel::plan::examples::paper_example;
+use nsel::plan::{
+    ImpulseProblem, ImpulseSolution, StructuredOptions, control_matrix, solve_structured,
+};
+use nsel::{ClassicalElements, Error};
+use proptest::prelude::*;
+
+/// Clarabel as tight as it goes on these problems: it reaches about 1e-10 relative gap, and on a
+/// few (e = 0 exactly, say) stops as "almost solved"; then the reference is its default solve.
+const TIGHT: ClarabelOptions = ClarabelOptions {
+    tol_gap: 1e-11,
+    tol_feas: 1e-11,
+    max_iter: 400,
+};
+
+fn reference(problem: &ImpulseProblem) -> ImpulseSolution {
+    solve_clarabel(problem, &TIGHT)
+        .or_else(|_| solve_clarabel(problem, &ClarabelOptions::default()))
+        .unwrap()
+}
+
+/// Burn spacings of the property tests, deg: N = 4, 12, 36, 72, 360.
+const SPACINGS_DEG: [f64; 5] = [90.0, 30.0, 10.0, 5.0, 1.0];
+
+/// Random orbits, with e = 0 and i = 0 exactly among them.
+fn orbit() -> impl Strategy<Value = ClassicalElements> {
+    let e = prop_oneof![1 => Just(0.0), 4 => 0.0..0.7f64];
+    let i = prop_oneof![1 => Just(0.0), 4 => 0.0..170.0 * DEG];
+    let angle = || 0.0..std::f64::consts::TAU;
+    (6.6e6..5.0e7f64, e, i, angle(), angle(), angle()).prop_map(|(a, e, i, raan, argp, f)| {
+        ClassicalElements::new(a, e, i, raan, argp, f).unwrap()
+    })
+}
+
+/// A random element change: da up to 1 km, the other four up to 1e-3.
+fn change() -> impl Strategy<Value = Vector5<f64>> {
+    let small = || -1e-3..1e-3f64;
+    (-1e3..1e3f64, small(), small(), small(), small())
+        .prop_map(|(a, xi, eta, zeta, psi)| Vector5::new(a, xi, eta, zeta, psi))
+}
+
+fn control(c: &ClassicalElements, spacing_deg: f64) -> DMatrix<f64> {
+    control_matrix(&c.to_nonsingular().unwrap(), spacing_deg * DEG, MU).unwrap()
+}
+
+fn structured(problem: &ImpulseProblem) -> ImpulseSolution {
+    solve_structured(problem, &StructuredOptions::default(), None).unwrap()
+}
+
+/// `||D (B dv - de)|| / ||D de||` with D the row equilibration, recomputed from the solution.
+fn row_residual(b: &DMatrix<f64>, de: &Vector5<f64>, s: &ImpulseSolution) -> f64 {
+    let dv = DVector::from_iterator(3 * s.dv.len(), s.dv.iter().flatten().copied());
+    let scale = Vector5::from_fn(|i, _| 1.0 / b.row(i).amax().max(f64::MIN_POSITIVE));
+    let r = (b * dv - de).component_mul(&scale);
+    r.norm() / de.component_mul(&scale).norm()
+}
+
+/// The certificate and the constraint of a structured solution.
+fn assert_certified(b: &DMatrix<f64>, de: &Vector5<f64>, s: &ImpulseSolution) {
+    assert!(s.cost.is_finite() && s.lower_bound.is_finite());
+    assert!(s.lower_bound <= s.cost * (1.0 + 1e-14), "{s:?}");
+    assert!(s.relative_gap() <= 1e-10, "gap {}", s.relative_gap());
+    let r = row_residual(b, de, s);
+    assert!(r <= 1e-12, "residual {r}");
+}
+
+/// Relative cost difference of two solutions.
+fn disagreement(a: &ImpulseSolution, b: &ImpulseSolution) -> f64 {
+    (a.cost - b.cost).abs() / a.cost.max(b.cost)
+}
+
+proptest! {
+    // Few cases: Clarabel on N = 360 takes a while in a debug build.
+    #![proptest_config(ProptestConfig::with_cases(12))]
+
+    /// Structured and Clarabel agree on random problems; the structured plan is certified to
+    /// 1e-10 and meets `B dv = de` to 1e-12 in row-equilibrated terms.
+    #[test]
+    fn structured_matches_clarabel(c in orbit(), de in change(), k in 0..SPACINGS_DEG.len()) {
+        let b = control(&c, SPACINGS_DEG[k]);
+        let problem = ImpulseProblem::new(&b, &de).unwrap();
+        prop_assume!(problem.check_reachable().is_ok());
+        let s = structured(&problem);
+        assert_certified(&b, &de, &s);
+        let reference = reference(&problem);
+        // Clarabel's own certified gap (recomputed by `finish`) is occasionally above 1e-8.
+        let tol = 1e-8f64.max(2.0 * reference.relative_gap());
+        prop_assert!(
+            disagreement(&s, &reference) <= tol,
+            "{} vs {} (Clarabel gap {:.1e})",
+            s.cost,
+            reference.cost,
+            reference.relative_gap()
+        );
+        // Each certificate bounds the other's cost.
+        prop_assert!(s.lower_bound <= reference.cost * (1.0 + 1e-14));
+        prop_assert!(reference.lower_bound <= s.cost * (1.0 + 1e-14));
+    }
+
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
+    /// More random problems, structured only (cheap): certified, and deterministic.
+    #[test]
+    fn structured_is_certified_and_deterministic(
+        c in orbit(),
+        de in change(),
+        k in 0..SPACINGS_DEG.len(),
+    ) {
+        let b = control(&c, SPACINGS_DEG[k]);
+        let problem = ImpulseProblem::new(&b, &de).unwrap();
+        prop_assume!(problem.check_reachable().is_ok());
+        let s = structured(&problem);
+        assert_certified(&b, &de, &s);
+        prop_assert_eq!(&s, &structured(&problem));
+    }
+}
+
+/// The first-orbit problem of the paper's example k: B at the initial elements, de to the target.
+fn first_orbit(k: u32) -> (DMatrix<f64>, Vector5<f64>) {
+    let s = paper_example(k).unwrap();
+    let n0 = s.initial.to_nonsingular().unwrap();
+    let b = control_matrix(&n0, s.burn_spacing, MU).unwrap();
+    (b, s.target_elements().unwrap().error_from(&n0))
+}
+
+#[test]
+fn paper_examples_match_clarabel() {
+    for k in 1..=3 {
+        let (b, de) = first_orbit(k);
+        let problem = ImpulseProblem::new(&b, &de).unwrap();
+        let s = structured(&problem);
+        assert_certified(&b, &de, &s);
+        let reference = reference(&problem);
+        let d = disagreement(&s, &reference);
+        assert!(
+            d <= 1e-9,
+            "example {k}: {} vs {} ({d:.1e})",
+            s.cost,
+            reference.cost
+        );
+        println!(
+            "example {k}: N = {}, cost {:.12} m/s, gap {:.1e}, {} iterations \
+             (Clarabel {:.12}, gap {:.1e})",
+            problem.burns(),
+            s.cost,
+            s.relative_gap(),
+            s.iterations,
+            reference.cost,
+            reference.relative_gap()
+        );
+    }
+}
+
+#[test]
+fn one_burn_cannot_change_all_five_elements() {
+    let c = ClassicalElements::new(A_GEO, 0.1, 10.0 * DEG, 0.3, 0.4, 0.5).unwrap();
+    let b = control(&c, 360.0);
+    assert_eq!(b.ncols(), 3);
+    let de = Vector5::new(100.0, 1e-4, -2e-4, 3e-4, -1e-4);
+    let problem = ImpulseProblem::new(&b, &de).unwrap();
+    let options = StructuredOptions::default();
+    assert!(matches!(
+        solve_structured(&problem, &options, None),
+        Err(Error::Infeasible { .. })
+    ));
+    assert!(matches!(
+        solve_clarabel(&problem, &TIGHT),
+        Err(Error::Infeasible { .. })
+    ));
+}
+
+/// Fewer than five independent directions (one burn, two burns, the same burn repeated) with a
+/// reachable de: the dual is not unique, the plan still is certified.
+#[test]
+fn rank_deficient_but_reachable() {
+    let c = ClassicalElements::new(7.0e6, 0.1, 0.5, 0.1, 0.2, 0.3).unwrap();
+    let one = control(&c, 360.0);
+    let repeated = DMatrix::from_fn(5, 30, |i, k| one[(i, k % 3)]);
+    for b in [one.clone(), control(&c, 180.0), repeated] {
+        let v = DVector::from_fn(b.ncols(), |k, _| ((7 * k + 3) % 11) as f64 / 11.0 - 0.5);
+        let de = Vector5::from_column_slice((&b * v).as_slice());
+        let problem = ImpulseProblem::new(&b, &de).unwrap();
+        let s = structured(&problem);
+        assert_certified(&b, &de, &s);
+        assert!(disagreement(&s, &reference(&problem)) <= 1e-9);
+    }
+}
+
+#[test]
+fn warm_start_gives_the_same_plan_in_fewer_iterations() {
+    let options = StructuredOptions::default();
+    for spacing_deg in [5.0, 1.0, 0.1] {
+        let s = paper_example(3).unwrap();
+        let n0 = s.initial.to_nonsingular().unwrap();
+        let b = control_matrix(&n0, spacing_deg * DEG, MU).unwrap();
+        let de = s.target_elements().unwrap().error_from(&n0);
+        let problem = ImpulseProblem::new(&b, &de).unwrap();
+        let cold = structured(&problem);
+        let warm = solve_structured(&problem, &options, Some(&cold.dual)).unwrap();
+        assert_certified(&b, &de, &warm);
+        assert!(disagreement(&cold, &warm) <= 1e-10);
+        // A warm start from a neighbouring problem (the next orbit's is similar): 90% of de.
+        let near = ImpulseProblem::new(&b, &(de * 0.9)).unwrap();
+        let previous = structured(&near);
+        let seeded = solve_structured(&problem, &options, Some(&previous.dual)).unwrap();
+        assert!(disagreement(&cold, &seeded) <= 1e-10);
+        println!(
+            "N = {}: iterations cold {}, warm (same problem) {}, warm (neighbour) {}",
+            problem.burns(),
+            cold.iterations,
+            warm.iterations,
+            seeded.iterations
+        );
+        assert!(warm.iterations < cold.iterations);
+    }
+}
+
+#[test]
+fn bad_warm_starts_are_harmless_or_rejected() {
+    let (b, de) = first_orbit(3);
+    let problem = ImpulseProblem::new(&b, &de).unwrap();
+    let cold = structured(&problem);
+    let options = StructuredOptions::default();
+    for dual in [[0.0; 5], [1e30, -1e30, 1e30, 0.0, 1.0], [-1.0; 5]] {
+        let s = solve_structured(&problem, &options, Some(&dual)).unwrap();
+        assert!(disagreement(&cold, &s) <= 1e-10, "{dual:?}");
+    }
+    assert!(matches!(
+        solve_structured(&problem, &options, Some(&[f64::NAN, 0.0, 0.0, 0.0, 0.0])),
+        Err(Error::NonFinite { .. })
+    ));
+}
+
+/// A circular equatorial orbit with a pure change of a: every burn is equally good (an in-track
+/// burn anywhere), so the optimal split is not unique; the cost and the certificate are.
+#[test]
+fn degenerate_optimum_is_certified() {
+    let c = ClassicalElements::new(A_GEO, 0.0, 0.0, 0.0, 0.0, 0.0).unwrap();
+    for spacing_deg in [90.0, 10.0, 1.0] {
+        let b = control(&c, spacing_deg);
+        let de = Vector5::new(500.0, 0.0, 0.0, 0.0, 0.0);
+        let problem = ImpulseProblem::new(&b, &de).unwrap();
+        let s = structured(&problem);
+        assert_certified(&b, &de, &s);
+        assert!(disagreement(&s, &reference(&problem)) <= 1e-9);
+        assert_eq!(s, structured(&problem));
+    }
+}
+
+#[test]
+fn zero_change_needs_no_burn() {
+    let (b, _) = first_orbit(2);
+    let problem = ImpulseProblem::new(&b, &Vector5::zeros()).unwrap();
+    let s = structured(&problem);
+    assert_eq!(s.cost, 0.0);
+    assert!(s.dv.iter().flatten().all(|&x| x == 0.0));
+}
+
+#[test]
+fn iteration_caps_are_reported() {
+    let (b, de) = first_orbit(3);
+    let problem = ImpulseProblem::new(&b, &de).unwrap();
+    let options = StructuredOptions {
+        max_iter: 3,
+        ..StructuredOptions::default()
+    };
+    assert!(matches!(
+        solve_structured(&problem, &options, None),
+        Err(Error::Solver {
+            status: nsel::SolverStatus::MaxIterations
+        })
+    ));
+}
