@@ -1,15 +1,18 @@
 //! Planning time on the paper's Example 3 orbit, swept over the number of burns per orbit N:
-//! building B, the single-orbit solve with each back end, and the full 3-revolution feedback with
-//! exact execution. Run with `cargo bench -p nsel --bench planning`.
+//! building B, the single-orbit solve with each back end (and the structured solver's warm start),
+//! and the full 3-revolution feedback with exact execution (structured solver).
+//! Run with `cargo bench -p nsel --bench planning`.
 
 use std::f64::consts::PI;
 use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use nalgebra::{DMatrix, Vector5};
-use nsel::plan::clarabel_backend::{ClarabelOptions, solve_clarabel};
 use nsel::plan::examples::paper_example;
-use nsel::plan::{ImpulseProblem, PlanConfig, control_matrix, plan};
+use nsel::plan::{
+    ImpulseProblem, PlanConfig, SolverKind, StructuredOptions, control_matrix, plan,
+    solve_impulses, solve_structured,
+};
 use nsel::{CartesianState, MU_EARTH, NonsingularElements};
 
 /// Burns per orbit and their spacing in degrees.
@@ -41,21 +44,43 @@ fn bench_control_matrix(c: &mut Criterion) {
     g.finish();
 }
 
-fn bench_solve_clarabel(c: &mut Criterion) {
-    let mut g = c.benchmark_group("solve_clarabel");
-    g.sample_size(20);
+/// The single-orbit solve from B and de, equilibration and certificate included (what
+/// `solve_impulses` costs), for each back end.
+fn bench_solve(c: &mut Criterion) {
+    for kind in [SolverKind::Structured, SolverKind::Clarabel] {
+        let mut g = c.benchmark_group(format!("solve_{}", kind.as_str()));
+        if kind == SolverKind::Clarabel {
+            g.sample_size(10);
+        }
+        for (n, spacing) in SWEEP {
+            let (b, de) = first_orbit_matrix(spacing);
+            g.bench_with_input(
+                BenchmarkId::from_parameter(n),
+                &(b, de),
+                |bench, (b, de)| {
+                    bench.iter(|| solve_impulses(black_box(b), black_box(de), kind).unwrap())
+                },
+            );
+        }
+        g.finish();
+    }
+}
+
+/// The structured solve warm-started from the dual of the same problem (as in a shooting
+/// iteration), against `solve_structured` cold on the same prepared problem.
+fn bench_warm_start(c: &mut Criterion) {
+    let mut g = c.benchmark_group("structured_warm_start");
+    let options = StructuredOptions::default();
     for (n, spacing) in SWEEP {
         let (b, de) = first_orbit_matrix(spacing);
-        g.bench_with_input(
-            BenchmarkId::from_parameter(n),
-            &(b, de),
-            |bench, (b, de)| {
-                bench.iter(|| {
-                    let p = ImpulseProblem::new(black_box(b), black_box(de)).unwrap();
-                    solve_clarabel(&p, &ClarabelOptions::default()).unwrap()
-                })
-            },
-        );
+        let problem = ImpulseProblem::new(&b, &de).unwrap();
+        let dual = solve_structured(&problem, &options, None).unwrap().dual;
+        g.bench_with_input(BenchmarkId::new("cold", n), &problem, |bench, p| {
+            bench.iter(|| solve_structured(black_box(p), &options, None).unwrap())
+        });
+        g.bench_with_input(BenchmarkId::new("warm", n), &problem, |bench, p| {
+            bench.iter(|| solve_structured(black_box(p), &options, Some(&dual)).unwrap())
+        });
     }
     g.finish();
 }
@@ -78,7 +103,8 @@ fn bench_feedback(c: &mut Criterion) {
 criterion_group!(
     benches,
     bench_control_matrix,
-    bench_solve_clarabel,
+    bench_solve,
+    bench_warm_start,
     bench_feedback
 );
 criterion_main!(benches);

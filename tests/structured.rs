@@ -19,6 +19,7 @@ const TIGHT: ClarabelOptions = ClarabelOptions {
     tol_gap: 1e-11,
     tol_feas: 1e-11,
     max_iter: 400,
+    iterative_refinement: true,
 };
 
 fn reference(problem: &ImpulseProblem) -> ImpulseSolution {

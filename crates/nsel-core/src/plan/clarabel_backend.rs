@@ -20,6 +20,10 @@ pub struct ClarabelOptions {
     pub tol_feas: f64,
     /// Iteration cap.
     pub max_iter: u32,
+    /// Clarabel's iterative refinement of each KKT solve. Off by default: on this problem it costs
+    /// about a third of the solve time and changes the cost by less than 1e-10 relative
+    /// (measured on Example 3's first orbit at N = 72, 360 and 3600).
+    pub iterative_refinement: bool,
 }
 
 impl Default for ClarabelOptions {
@@ -28,6 +32,7 @@ impl Default for ClarabelOptions {
             tol_gap: 1e-10,
             tol_feas: 1e-10,
             max_iter: 200,
+            iterative_refinement: false,
         }
     }
 }
@@ -109,6 +114,7 @@ fn solve_conic(
         .tol_gap_rel(options.tol_gap)
         .tol_feas(options.tol_feas)
         .max_iter(options.max_iter)
+        .iterative_refinement_enable(options.iterative_refinement)
         .build()
         .map_err(|_| Error::Solver {
             status: SolverStatus::Other,

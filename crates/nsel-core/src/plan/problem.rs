@@ -147,12 +147,15 @@ impl ImpulseProblem {
                 1.0
             }
         });
-        let mut scaled = b.clone();
-        for col in scaled.as_mut_slice().chunks_exact_mut(5) {
-            for (x, d) in col.iter_mut().zip(row_scale.iter()) {
-                *x *= d;
-            }
+        // The scaled copy and its Gram matrix B' B'^T in one pass.
+        let mut values = Vec::with_capacity(b.len());
+        let mut upper = [0.0f64; 15];
+        for col in b.as_slice().chunks_exact(5) {
+            let c: [f64; 5] = core::array::from_fn(|i| col[i] * row_scale[i]);
+            accumulate_gram(&mut upper, &c);
+            values.extend_from_slice(&c);
         }
+        let scaled = DMatrix::from_vec(5, b.ncols(), values);
         let de_rows = de.component_mul(&row_scale);
         let velocity_scale = de_rows.amax();
         let de_scaled = if velocity_scale > 0.0 {
@@ -160,7 +163,7 @@ impl ImpulseProblem {
         } else {
             de_rows
         };
-        let gram = SymmetricEigen::new(gram_matrix(&scaled));
+        let gram = SymmetricEigen::new(symmetric_from_upper(&upper));
         Ok(Self {
             b: scaled,
             de: de_scaled,
@@ -379,18 +382,19 @@ impl ImpulseProblem {
     }
 }
 
-/// `B B^T` (5 x 5), one pass over the columns.
-fn gram_matrix(b: &DMatrix<f64>) -> Matrix5<f64> {
-    let mut upper = [0.0f64; 15];
-    for col in b.as_slice().chunks_exact(5) {
-        let mut k = 0;
-        for i in 0..5 {
-            for j in i..5 {
-                upper[k] += col[i] * col[j];
-                k += 1;
-            }
+/// Adds `c c^T` to the upper triangle (row by row) of a 5 x 5 Gram matrix.
+fn accumulate_gram(upper: &mut [f64; 15], c: &[f64; 5]) {
+    let mut k = 0;
+    for i in 0..5 {
+        for j in i..5 {
+            upper[k] += c[i] * c[j];
+            k += 1;
         }
     }
+}
+
+/// The symmetric matrix of an upper triangle stored row by row.
+fn symmetric_from_upper(upper: &[f64; 15]) -> Matrix5<f64> {
     let mut m = Matrix5::zeros();
     let mut k = 0;
     for i in 0..5 {
