@@ -7,12 +7,11 @@ use std::path::PathBuf;
 use nsel_core::plan::feedback::MAX_BURNS;
 use nsel_core::plan::{ElementErrors, Plan, SolverKind, Strategy, TargetElements, burn_count};
 use nsel_core::{CartesianState, MU_EARTH};
-use nsel_scenario::report::{plan_json, plan_report, strategy_name};
+use nsel_scenario::report::{plan_json, strategy_name};
 use nsel_scenario::{Initial, Scenario};
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
-use pyo3::types::PyDict;
 
 use crate::arrays::{StateArrays, int_out, matrix, matrix_out, vec_out, vector, vector_of};
 use crate::elements::classical;
@@ -478,31 +477,15 @@ impl PyPlan {
     /// raan_deg, argp_deg. An angle the target leaves undefined is 0 (argp for e = 0, raan for
     /// i = 0).
     #[getter]
-    fn final_error<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let e = plan_report(&self.scenario, &self.plan).py()?.final_error;
-        let d = PyDict::new(py);
-        d.set_item("a_m", e.a_m)?;
-        d.set_item("e", e.e)?;
-        d.set_item("i_deg", e.i_deg)?;
-        d.set_item("raan_deg", e.raan_deg)?;
-        d.set_item("argp_deg", e.argp_deg)?;
-        Ok(d)
+    fn final_error<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        self.to_dict(py)?.get_item("final_error")
     }
 
     /// Final nonsingular errors, achieved - target, as in the JSON report: keys a_m, xi, eta,
     /// zeta, psi.
     #[getter]
-    fn final_error_nonsingular<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let e = plan_report(&self.scenario, &self.plan)
-            .py()?
-            .final_error_nonsingular;
-        let d = PyDict::new(py);
-        d.set_item("a_m", e.a_m)?;
-        d.set_item("xi", e.xi)?;
-        d.set_item("eta", e.eta)?;
-        d.set_item("zeta", e.zeta)?;
-        d.set_item("psi", e.psi)?;
-        Ok(d)
+    fn final_error_nonsingular<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        self.to_dict(py)?.get_item("final_error_nonsingular")
     }
 
     /// The inertial state after the last burn (r [m], v [m/s]), each (3,).
