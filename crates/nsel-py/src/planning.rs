@@ -4,8 +4,9 @@
 use std::f64::consts::PI;
 use std::path::PathBuf;
 
-use nsel_core::plan::feedback::MAX_BURNS;
-use nsel_core::plan::{ElementErrors, Plan, SolverKind, Strategy, TargetElements, burn_count};
+use nsel_core::plan::{
+    ElementErrors, Plan, PlanConfig, SolverKind, Strategy, TargetElements, burn_count,
+};
 use nsel_core::{CartesianState, MU_EARTH};
 use nsel_scenario::report::{plan_json, strategy_name};
 use nsel_scenario::{Initial, Scenario};
@@ -15,7 +16,7 @@ use pyo3::sync::PyOnceLock;
 
 use crate::arrays::{StateArrays, int_out, matrix, matrix_out, vec_out, vector, vector_of};
 use crate::elements::classical;
-use crate::errors::{CoreError, CoreResultExt, invalid_input, scenario_error};
+use crate::errors::{CoreResultExt, invalid_input, scenario_error};
 
 /// Degrees to radians, written as the scenario files are read (`spacing_deg * DEG`), so the same
 /// spacing in degrees gives the same radians bit for bit.
@@ -80,62 +81,6 @@ pub(crate) struct PyScenario {
 }
 
 impl PyScenario {
-    /// A validated scenario from arrays, as `Scenario(...)`; the parameters are the Python
-    /// keyword arguments, one for one.
-    #[allow(clippy::too_many_arguments)]
-    pub(crate) fn build(
-        initial: &Bound<'_, PyAny>,
-        target: &Bound<'_, PyAny>,
-        burn_spacing_deg: f64,
-        revolutions: i64,
-        mu: f64,
-        strategy: &str,
-        solver: &str,
-        name: Option<String>,
-    ) -> PyResult<Self> {
-        if !mu.is_finite() || mu <= 0.0 {
-            return Err(invalid_input(format!(
-                "mu = {mu} is out of range: mu > 0 m^3/s^2"
-            )));
-        }
-        let initial = classical(&vector(initial, "initial")?).py_context("initial")?;
-        // The state must have an orbit under this mu (as a scenario file's initial state must).
-        CartesianState::from_classical(&initial, mu)
-            .and_then(|s| s.to_nonsingular(mu))
-            .py_context("initial")?;
-        let t = vector_of(target, "target", &[5, 6])?;
-        let target =
-            TargetElements::from_classical(t[0], t[1], t[2], t[3], t[4]).py_context("target")?;
-        let burn_spacing = burn_spacing_deg * DEG;
-        let burns = burn_count(burn_spacing).py()?;
-        if revolutions < 1 {
-            return Err(invalid_input(format!(
-                "revolutions must be at least 1, got {revolutions}"
-            )));
-        }
-        let revolutions = usize::try_from(revolutions).unwrap_or(usize::MAX);
-        let total = burns.saturating_mul(revolutions);
-        if total > MAX_BURNS {
-            return Err(CoreError::from(nsel_core::Error::TooManyBurns {
-                burns: total,
-                max: MAX_BURNS,
-            })
-            .into());
-        }
-        Ok(Self {
-            inner: Scenario {
-                name,
-                mu,
-                initial: Initial::Classical(initial),
-                target,
-                burn_spacing,
-                revolutions,
-                strategy: parse_strategy(strategy)?,
-                solver: parse_solver(solver)?,
-            },
-        })
-    }
-
     /// Plans and executes the scenario with the interpreter released.
     pub(crate) fn run(&self, py: Python<'_>) -> PyResult<PyPlan> {
         let scenario = self.inner.clone();
@@ -166,16 +111,40 @@ impl PyScenario {
         solver: &str,
         name: Option<String>,
     ) -> PyResult<Self> {
-        Self::build(
-            initial,
-            target,
-            burn_spacing_deg,
-            revolutions,
+        if revolutions < 1 {
+            return Err(invalid_input(format!(
+                "revolutions must be at least 1, got {revolutions}"
+            )));
+        }
+        let burn_spacing = burn_spacing_deg * DEG;
+        let revolutions = usize::try_from(revolutions).unwrap_or(usize::MAX);
+        // mu, the spacing and the burn cap, as the planner checks them.
+        PlanConfig {
             mu,
-            strategy,
-            solver,
-            name,
-        )
+            ..PlanConfig::new(burn_spacing, revolutions)
+        }
+        .validate()
+        .py()?;
+        let initial = classical(&vector(initial, "initial")?).py_context("initial")?;
+        // The state must have an orbit under this mu (as a scenario file's initial state must).
+        CartesianState::from_classical(&initial, mu)
+            .and_then(|s| s.to_nonsingular(mu))
+            .py_context("initial")?;
+        let t = vector_of(target, "target", &[5, 6])?;
+        let target =
+            TargetElements::from_classical(t[0], t[1], t[2], t[3], t[4]).py_context("target")?;
+        Ok(Self {
+            inner: Scenario {
+                name,
+                mu,
+                initial: Initial::Classical(initial),
+                target,
+                burn_spacing,
+                revolutions,
+                strategy: parse_strategy(strategy)?,
+                solver: parse_solver(solver)?,
+            },
+        })
     }
 
     /// Reads a scenario file of the `nsel` command line: TOML, or JSON if the name ends in .json
@@ -639,7 +608,7 @@ pub(crate) fn plan(
     strategy: &str,
     solver: &str,
 ) -> PyResult<PyPlan> {
-    PyScenario::build(
+    PyScenario::new(
         initial,
         target,
         burn_spacing_deg,

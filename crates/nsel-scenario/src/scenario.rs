@@ -1,7 +1,6 @@
 use std::path::{Path, PathBuf};
 
 use nsel_core::plan::examples::paper_example;
-use nsel_core::plan::feedback::MAX_BURNS;
 use nsel_core::plan::{Plan, PlanConfig, SolverKind, Strategy, TargetElements, burn_count, plan};
 use nsel_core::{CartesianState, ClassicalElements, MU_EARTH};
 
@@ -330,7 +329,7 @@ impl Builder {
 
     fn plan(&self, p: &PlanTable) -> Result<(f64, usize, Strategy, SolverKind), ScenarioError> {
         let spacing_deg = self.required("plan.burn_spacing_deg", p.burn_spacing_deg)?;
-        let burns = burn_count(spacing_deg * DEG)
+        burn_count(spacing_deg * DEG)
             .map_err(|e| self.value_error("plan.burn_spacing_deg", e.to_string()))?;
         let revolutions = p
             .revolutions
@@ -342,12 +341,10 @@ impl Builder {
             ));
         }
         let revolutions = usize::try_from(revolutions).unwrap_or(usize::MAX);
-        if burns.saturating_mul(revolutions) > MAX_BURNS {
-            return Err(self.value_error(
-                "plan.revolutions",
-                format!("{burns} burns per orbit x {revolutions} orbits exceeds the cap of {MAX_BURNS} burns"),
-            ));
-        }
+        // The burn cap, as the planner checks it.
+        PlanConfig::new(spacing_deg * DEG, revolutions)
+            .validate()
+            .map_err(|e| self.value_error("plan.revolutions", e.to_string()))?;
         let strategy = match &p.strategy {
             None => Strategy::Feedback,
             Some(s) => parse_strategy(s).ok_or_else(|| {

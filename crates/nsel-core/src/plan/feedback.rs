@@ -99,6 +99,38 @@ impl PlanConfig {
         }
     }
 
+    /// Checks the settings: mu, a spacing that divides 2 pi, at least one revolution, at most
+    /// [`MAX_BURNS`] burns in all, a positive history step and finite shooting tolerances.
+    ///
+    /// # Errors
+    /// [`Error::BurnSpacing`], [`Error::Revolutions`], [`Error::TooManyBurns`], or
+    /// [`Error::OutOfDomain`] / [`Error::NonFinite`] naming the field.
+    pub fn validate(&self) -> Result<()> {
+        validate_mu(self.mu)?;
+        let n = burn_count(self.burn_spacing)?;
+        if self.revolutions == 0 {
+            return Err(Error::Revolutions { revolutions: 0 });
+        }
+        let burns = n.saturating_mul(self.revolutions);
+        if burns > MAX_BURNS {
+            return Err(Error::TooManyBurns {
+                burns,
+                max: MAX_BURNS,
+            });
+        }
+        require_finite("history_step", self.history_step)?;
+        require_finite("shooting tol_a", self.shooting.tol_a)?;
+        require_finite("shooting tol_elements", self.shooting.tol_elements)?;
+        if self.history_step <= 0.0 {
+            return Err(Error::OutOfDomain {
+                field: "history_step",
+                value: self.history_step,
+                expected: "> 0 rad",
+            });
+        }
+        Ok(())
+    }
+
     /// The same configuration with another strategy.
     pub fn with_strategy(self, strategy: Strategy) -> Self {
         Self { strategy, ..self }
@@ -285,7 +317,7 @@ pub fn plan(
     target: &TargetElements,
     config: &PlanConfig,
 ) -> Result<Plan> {
-    validate_config(config)?;
+    config.validate()?;
     TargetElements::from_nonsingular(target.a, target.xi, target.eta, target.zeta, target.psi)?;
     let mu = config.mu;
     let start = initial.to_nonsingular(mu)?;
@@ -418,32 +450,6 @@ fn fly(
         out.longitude = longitude;
     }
     Ok(out)
-}
-
-fn validate_config(config: &PlanConfig) -> Result<()> {
-    validate_mu(config.mu)?;
-    let n = burn_count(config.burn_spacing)?;
-    if config.revolutions == 0 {
-        return Err(Error::Revolutions { revolutions: 0 });
-    }
-    let burns = n.saturating_mul(config.revolutions);
-    if burns > MAX_BURNS {
-        return Err(Error::TooManyBurns {
-            burns,
-            max: MAX_BURNS,
-        });
-    }
-    require_finite("history_step", config.history_step)?;
-    require_finite("shooting tol_a", config.shooting.tol_a)?;
-    require_finite("shooting tol_elements", config.shooting.tol_elements)?;
-    if config.history_step <= 0.0 {
-        return Err(Error::OutOfDomain {
-            field: "history_step",
-            value: config.history_step,
-            expected: "> 0 rad",
-        });
-    }
-    Ok(())
 }
 
 fn sample(n: &NonsingularElements, t: f64) -> Result<HistorySample> {
