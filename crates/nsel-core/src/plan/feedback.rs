@@ -376,10 +376,6 @@ fn correction_orbit(
     let b = control_matrix(&start, config.burn_spacing, mu)?;
     let longitudes = burn_longitudes(start.lambda, config.burn_spacing)?;
     let mut commanded = target.error_from(&start);
-    let max_iterations = match config.strategy {
-        Strategy::Feedback => 1,
-        Strategy::Shooting => config.shooting.max_iterations.max(1),
-    };
     let mut iterations = 0;
     let mut warm_start = None;
     loop {
@@ -406,7 +402,7 @@ fn correction_orbit(
             };
             return Ok((report, flown));
         }
-        if iterations >= max_iterations {
+        if iterations >= config.shooting.max_iterations.max(1) {
             return Err(Error::ShootingNotConverged {
                 iterations,
                 residual_a_m: residual[0].abs(),
