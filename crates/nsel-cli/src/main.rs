@@ -116,7 +116,15 @@ impl From<ScenarioError> for Failure {
 fn core_failure(origin: &str, e: nsel_core::Error) -> Failure {
     use nsel_core::Error as E;
     let code = match e {
-        E::Infeasible { .. } | E::Solver { .. } | E::ShootingNotConverged { .. } => 1,
+        E::Infeasible { .. }
+        | E::Unreachable { .. }
+        | E::Solver { .. }
+        | E::ShootingNotConverged { .. }
+        | E::Escaped { .. }
+        | E::SubSurface {
+            revolution: Some(_),
+            ..
+        } => 1,
         _ => 65,
     };
     Failure {
@@ -155,16 +163,16 @@ fn run_plan(args: &PlanArgs) -> Result<(), Failure> {
         }
     };
     if let Some(s) = args.strategy {
-        scenario.strategy = match s {
+        scenario.config.strategy = match s {
             StrategyArg::Feedback => Strategy::Feedback,
             StrategyArg::Shooting => Strategy::Shooting,
         };
     }
     if let Some(s) = args.solver {
-        scenario.solver = match s {
+        scenario.config = scenario.config.with_solver(match s {
             SolverArg::Structured => SolverKind::Structured,
             SolverArg::Clarabel => SolverKind::Clarabel,
-        };
+        });
     }
     let plan = scenario.plan().map_err(|e| core_failure(&origin, e))?;
     let text = match args.format {
@@ -180,7 +188,22 @@ fn run_plan(args: &PlanArgs) -> Result<(), Failure> {
         plot::write_figures(dir, &scenario, &plan)
             .map_err(|message| Failure { code: 73, message })?;
     }
-    emit(args.output.as_deref(), &text)
+    emit(args.output.as_deref(), &text)?;
+    if plan.converged() {
+        Ok(())
+    } else {
+        let e = plan.final_error_nonsingular();
+        Err(Failure {
+            code: 1,
+            message: format!(
+                "{origin}: the target was not reached: final error a {:.3e} m, largest of xi, eta, zeta, psi {:.3e} (tolerance {:.1e} m, {:.1e}); the report above says so too",
+                e[0],
+                e[1..].iter().fold(0.0f64, |m, x| m.max(x.abs())),
+                plan.tolerance.a,
+                plan.tolerance.elements
+            ),
+        })
+    }
 }
 
 fn run_validate(args: &ValidateArgs) -> Result<(), Failure> {

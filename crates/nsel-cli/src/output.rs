@@ -6,7 +6,6 @@ use nsel_core::Result;
 use nsel_core::plan::{Plan, burn_count};
 use nsel_core::validation::AccuracyReport;
 use nsel_scenario::Scenario;
-use nsel_scenario::report::strategy_name;
 
 /// Burns smaller than this fraction of the total are left out of the table (not of JSON or CSV).
 const NEGLIGIBLE: f64 = 1e-6;
@@ -14,14 +13,15 @@ const NEGLIGIBLE: f64 = 1e-6;
 /// The readable table of a plan.
 pub fn plan_table(scenario: &Scenario, plan: &Plan) -> Result<String> {
     let mut s = String::new();
-    let n = burn_count(scenario.burn_spacing)?;
+    let config = &scenario.config;
+    let n = burn_count(config.burn_spacing)?;
     let name = scenario.name.as_deref().unwrap_or("scenario");
     let _ = writeln!(
         s,
         "{name}: {} strategy, {} solver, {n} burns per orbit ({:.4} deg apart), {} correction orbit(s)\n",
-        strategy_name(scenario.strategy),
-        scenario.solver.as_str(),
-        scenario.burn_spacing.to_degrees(),
+        config.strategy,
+        config.solver.kind,
+        config.burn_spacing.to_degrees(),
         plan.revolutions.len()
     );
     let _ = writeln!(
@@ -41,6 +41,13 @@ pub fn plan_table(scenario: &Scenario, plan: &Plan) -> Result<String> {
             r.solution.iterations,
             r.shooting_iterations
         );
+        if !r.solution.dropped.is_empty() {
+            let _ = writeln!(
+                s,
+                "      (the burns of this orbit cannot move {}: left out, its change being within tolerance)",
+                r.solution.dropped
+            );
+        }
     }
     let total = plan.total_dv();
     let _ = writeln!(
@@ -99,6 +106,20 @@ pub fn plan_table(scenario: &Scenario, plan: &Plan) -> Result<String> {
         e.raan.to_degrees(),
         e.argp.to_degrees()
     );
+    let tol = &plan.tolerance;
+    if plan.converged() {
+        let _ = writeln!(
+            s,
+            "target reached: every final error within tolerance (a {:.1e} m, other elements {:.1e})",
+            tol.a, tol.elements
+        );
+    } else {
+        let _ = writeln!(
+            s,
+            "TARGET NOT REACHED: final errors exceed the tolerance (a {:.1e} m, other elements {:.1e}); add revolutions or use shooting",
+            tol.a, tol.elements
+        );
+    }
     Ok(s)
 }
 

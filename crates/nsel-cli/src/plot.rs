@@ -41,7 +41,10 @@ pub fn write_figures(dir: &Path, scenario: &Scenario, plan: &Plan) -> Result<(),
         std::fs::write(&path, svg).map_err(|e| format!("{}: cannot write: {e}", path.display()))
     };
     write("burns.svg", burns_figure(name, plan))?;
-    write("errors.svg", errors_figure(name, plan)?)
+    write(
+        "errors.svg",
+        errors_figure(name, plan, scenario.config.history_step)?,
+    )
 }
 
 fn burns_figure(name: &str, plan: &Plan) -> String {
@@ -78,10 +81,10 @@ fn scenario_spacing(plan: &Plan) -> f64 {
     }
 }
 
-fn errors_figure(name: &str, plan: &Plan) -> Result<String, String> {
+fn errors_figure(name: &str, plan: &Plan, history_step: f64) -> Result<String, String> {
     let target = plan.target.to_classical().map_err(|e| e.to_string())?;
-    let errors: Vec<(f64, ElementErrors)> = plan
-        .history
+    let history = plan.history(history_step).map_err(|e| e.to_string())?;
+    let errors: Vec<(f64, ElementErrors)> = history
         .iter()
         .map(|h| (h.t / 3600.0, ElementErrors::between(&h.classical, &target)))
         .collect();

@@ -418,7 +418,7 @@ fn bad_scenarios_give_one_line_and_a_distinct_code() {
                 "burn_spacing_deg = 360.0",
             )),
             1,
-            "cannot be reached",
+            "infeasible",
         ),
         (
             "change-invalid",

@@ -2,6 +2,8 @@
 
 use core::fmt;
 
+use crate::plan::RowSet;
+
 /// Result alias used throughout nsel-core.
 pub type Result<T> = core::result::Result<T, Error>;
 
@@ -128,18 +130,30 @@ pub enum Error {
         burns: usize,
         /// The cap.
         max: usize,
+        /// Burns per orbit.
+        per_orbit: usize,
     },
     /// The element change cannot be produced by the burns (it is outside the range of B).
     #[error(
-        "the requested element change cannot be reached with these burns (relative residual {residual:.3e}); use more burns per orbit"
+        "infeasible: the requested element change cannot be reached with these burns (relative residual {residual:.3e}); use more burns per orbit"
     )]
     Infeasible {
         /// Relative distance of the requested change from the reachable set.
         residual: f64,
     },
+    /// The burns cannot move these elements at all (their rows of B are round-off: see
+    /// [`crate::plan::problem`]), and a change of them was requested.
+    #[error(
+        "infeasible: these burns cannot change {elements}; choose another burn spacing or drop that change"
+    )]
+    Unreachable {
+        /// The elements.
+        elements: RowSet,
+    },
     /// The one-orbit shooting iteration did not reach the target within its iteration cap.
     #[error(
-        "shooting did not converge in {iterations} iterations (residual: a {residual_a_m:.3e} m, other elements {residual_max:.3e}); the change may be too large for one orbit: use more revolutions or the feedback strategy"
+        "shooting did not converge in {iterations} iterations (residual: a {residual_a_m:.3e} m, tolerance {tol_a_m:.1e} m; other elements {residual_max:.3e}, tolerance {tol_elements:.1e}); {hint}",
+        hint = shooting_hint(*residual_a_m, *residual_max, *tol_a_m, *tol_elements)
     )]
     ShootingNotConverged {
         /// Iterations performed.
@@ -148,6 +162,50 @@ pub enum Error {
         residual_a_m: f64,
         /// Largest remaining error in xi, eta, zeta, psi.
         residual_max: f64,
+        /// The tolerance on a, m.
+        tol_a_m: f64,
+        /// The tolerance on xi, eta, zeta, psi.
+        tol_elements: f64,
+    },
+    /// A burn of the executed plan left the elliptic regime (the flown orbit became parabolic or
+    /// hyperbolic).
+    #[error(
+        "execution left the elliptic regime in revolution {revolution}; the change is too large for the linear model at this spacing: use more revolutions or a finer burn spacing"
+    )]
+    Escaped {
+        /// The revolution (from 0) of the burn.
+        revolution: usize,
+    },
+    /// An orbit whose perigee lies below the lowest allowed radius.
+    #[error(
+        "the {what}{at} has its perigee at {perigee_km:.3} km, below the lowest allowed radius {min_km:.3} km (plan.min_radius_km)",
+        at = revolution.map(|r| alloc::format!(" in revolution {r}")).unwrap_or_default(),
+        perigee_km = perigee_radius_m / 1e3,
+        min_km = min_radius_m / 1e3
+    )]
+    SubSurface {
+        /// Which orbit: initial, target, or flown.
+        what: &'static str,
+        /// The revolution (from 0), for a flown orbit.
+        revolution: Option<usize>,
+        /// Its perigee radius a (1 - e), m.
+        perigee_radius_m: f64,
+        /// The lowest allowed radius, m.
+        min_radius_m: f64,
+    },
+    /// The caller's observer stopped the plan (e.g. Ctrl-C in Python).
+    #[error("interrupted after revolution {revolution}")]
+    Interrupted {
+        /// The last revolution completed (from 0).
+        revolution: usize,
+    },
+    /// A name (of a strategy, a solver ...) that is not one of the known ones.
+    #[error("unknown {what}: expected {expected}")]
+    UnknownName {
+        /// What was named.
+        what: &'static str,
+        /// The valid names, in words.
+        expected: &'static str,
     },
     /// The conic solver stopped with a status other than solved.
     #[error("the solver stopped with status {status}")]
@@ -155,4 +213,13 @@ pub enum Error {
         /// The solver's status.
         status: SolverStatus,
     },
+}
+
+/// Why shooting stopped: stalled just above its tolerance, or far from the target.
+fn shooting_hint(a: f64, max: f64, tol_a: f64, tol: f64) -> &'static str {
+    if a <= 100.0 * tol_a && max <= 100.0 * tol {
+        "it stalled just above its tolerance: loosen the shooting tolerance"
+    } else {
+        "the change may be too large for one orbit: use more revolutions or the feedback strategy"
+    }
 }

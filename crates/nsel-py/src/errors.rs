@@ -199,7 +199,9 @@ impl From<CoreError> for PyErr {
         let error = e.error;
         raise(
             |ex| match &error {
-                Error::Infeasible { .. } => &ex.infeasible,
+                Error::Infeasible { .. } | Error::Unreachable { .. } | Error::Escaped { .. } => {
+                    &ex.infeasible
+                }
                 Error::Solver { .. } => &ex.solver,
                 Error::ShootingNotConverged { .. } => &ex.shooting,
                 Error::NonFinite { .. }
@@ -210,7 +212,9 @@ impl From<CoreError> for PyErr {
                 | Error::Dimension { .. }
                 | Error::BurnSpacing { .. }
                 | Error::Revolutions { .. }
-                | Error::TooManyBurns { .. } => &ex.invalid_input,
+                | Error::TooManyBurns { .. }
+                | Error::SubSurface { .. }
+                | Error::UnknownName { .. } => &ex.invalid_input,
                 // A variant added to the core later: still an nsel error.
                 _ => &ex.nsel,
             },
@@ -218,10 +222,14 @@ impl From<CoreError> for PyErr {
             |exc| match &error {
                 Error::Infeasible { residual } => exc.setattr("residual", *residual),
                 Error::Solver { status } => exc.setattr("status", status.as_str()),
+                Error::Unreachable { elements } => {
+                    exc.setattr("elements", elements.names().collect::<Vec<_>>())
+                }
                 Error::ShootingNotConverged {
                     iterations,
                     residual_a_m,
                     residual_max,
+                    ..
                 } => {
                     exc.setattr("status", "not_converged")?;
                     exc.setattr("iterations", *iterations)?;

@@ -2,8 +2,8 @@
 //! GVE matrix of Eqs (56)-(61), the control matrix B of Eq (90), and the Sec II.D accuracy study.
 
 use nsel_core::frames::state_inertial_to_hill;
+use nsel_core::plan::MAX_BURNS;
 use nsel_core::plan::burn_count;
-use nsel_core::plan::feedback::MAX_BURNS;
 use nsel_core::validation::{AccuracyReport, linear_map_accuracy as core_accuracy};
 use nsel_core::{MU_EARTH, NonsingularElements};
 use numpy::{PyArray1, PyArray2};

@@ -4,11 +4,14 @@
 use std::f64::consts::PI;
 use std::path::PathBuf;
 
+use std::ops::ControlFlow;
+
 use nsel_core::plan::{
-    ElementErrors, Plan, PlanConfig, SolverKind, Strategy, TargetElements, burn_count,
+    ElementErrors, HistorySample, Plan, PlanConfig, SolverKind, Strategy, TargetElements,
+    burn_count,
 };
 use nsel_core::{CartesianState, MU_EARTH};
-use nsel_scenario::report::{plan_json, strategy_name};
+use nsel_scenario::report::plan_json;
 use nsel_scenario::{Initial, Scenario};
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
@@ -23,19 +26,25 @@ use crate::errors::{CoreResultExt, invalid_input, scenario_error};
 const DEG: f64 = PI / 180.0;
 
 fn parse_solver(s: &str) -> PyResult<SolverKind> {
-    SolverKind::parse(s).ok_or_else(|| {
-        invalid_input(format!(
-            "unknown solver {s:?}: use \"structured\" or \"clarabel\""
-        ))
-    })
+    s.parse().map_err(|e| invalid_input(format!("{s:?}: {e}")))
 }
 
 fn parse_strategy(s: &str) -> PyResult<Strategy> {
-    nsel_scenario::parse_strategy(s).ok_or_else(|| {
-        invalid_input(format!(
-            "unknown strategy {s:?}: use \"feedback\" or \"shooting\""
-        ))
-    })
+    s.parse().map_err(|e| invalid_input(format!("{s:?}: {e}")))
+}
+
+/// A count given as any Python int: one that does not fit in 64 bits, or is below `min`, is an
+/// InvalidInputError naming `name` (not an OverflowError).
+pub(crate) fn count(value: &Bound<'_, PyAny>, name: &str, min: i64) -> PyResult<usize> {
+    let n: i64 = value
+        .extract()
+        .map_err(|_| invalid_input(format!("{name} must be an integer >= {min}, got {value}")))?;
+    if n < min {
+        return Err(invalid_input(format!(
+            "{name} must be at least {min}, got {n}"
+        )));
+    }
+    Ok(usize::try_from(n).unwrap_or(usize::MAX))
 }
 
 fn state_out<'py>(py: Python<'py>, s: &CartesianState) -> StateArrays<'py> {
@@ -81,18 +90,27 @@ pub(crate) struct PyScenario {
 }
 
 impl PyScenario {
-    /// Plans and executes the scenario with the interpreter released.
+    /// Plans and executes the scenario with the interpreter released. Between correction orbits
+    /// it takes the interpreter back for a moment to check for signals, so Ctrl-C raises
+    /// KeyboardInterrupt within one orbit.
     pub(crate) fn run(&self, py: Python<'_>) -> PyResult<PyPlan> {
         let scenario = self.inner.clone();
-        let (scenario, plan) = py.detach(move || {
-            let plan = scenario.plan();
-            (scenario, plan)
+        let (scenario, plan, signal) = py.detach(move || {
+            let mut signal = None;
+            let plan =
+                scenario.plan_observed(&mut |_| match Python::attach(|py| py.check_signals()) {
+                    Ok(()) => ControlFlow::Continue(()),
+                    Err(e) => {
+                        signal = Some(e);
+                        ControlFlow::Break(())
+                    }
+                });
+            (scenario, plan, signal)
         });
-        Ok(PyPlan {
-            plan: plan.py()?,
-            scenario,
-            json: PyOnceLock::new(),
-        })
+        if let Some(e) = signal {
+            return Err(e);
+        }
+        Ok(PyPlan::new(scenario, plan.py()?))
     }
 }
 
@@ -105,26 +123,21 @@ impl PyScenario {
         initial: &Bound<'_, PyAny>,
         target: &Bound<'_, PyAny>,
         burn_spacing_deg: f64,
-        revolutions: i64,
+        revolutions: &Bound<'_, PyAny>,
         mu: f64,
         strategy: &str,
         solver: &str,
         name: Option<String>,
     ) -> PyResult<Self> {
-        if revolutions < 1 {
-            return Err(invalid_input(format!(
-                "revolutions must be at least 1, got {revolutions}"
-            )));
-        }
-        let burn_spacing = burn_spacing_deg * DEG;
-        let revolutions = usize::try_from(revolutions).unwrap_or(usize::MAX);
-        // mu, the spacing and the burn cap, as the planner checks them.
-        PlanConfig {
+        let revolutions = count(revolutions, "revolutions", 1)?;
+        let config = PlanConfig {
             mu,
-            ..PlanConfig::new(burn_spacing, revolutions)
+            strategy: parse_strategy(strategy)?,
+            ..PlanConfig::new(burn_spacing_deg * DEG, revolutions)
         }
-        .validate()
-        .py()?;
+        .with_solver(parse_solver(solver)?);
+        // mu, the spacing and the burn cap, as the planner checks them.
+        config.validate().py()?;
         let initial = classical(&vector(initial, "initial")?).py_context("initial")?;
         // The state must have an orbit under this mu (as a scenario file's initial state must).
         CartesianState::from_classical(&initial, mu)
@@ -136,13 +149,9 @@ impl PyScenario {
         Ok(Self {
             inner: Scenario {
                 name,
-                mu,
                 initial: Initial::Classical(initial),
                 target,
-                burn_spacing,
-                revolutions,
-                strategy: parse_strategy(strategy)?,
-                solver: parse_solver(solver)?,
+                config,
             },
         })
     }
@@ -187,22 +196,16 @@ impl PyScenario {
 
     /// The same scenario with another strategy ("feedback" or "shooting").
     fn with_strategy(&self, strategy: &str) -> PyResult<Self> {
-        Ok(Self {
-            inner: Scenario {
-                strategy: parse_strategy(strategy)?,
-                ..self.inner.clone()
-            },
-        })
+        let mut inner = self.inner.clone();
+        inner.config.strategy = parse_strategy(strategy)?;
+        Ok(Self { inner })
     }
 
     /// The same scenario with another solver ("structured" or "clarabel").
     fn with_solver(&self, solver: &str) -> PyResult<Self> {
-        Ok(Self {
-            inner: Scenario {
-                solver: parse_solver(solver)?,
-                ..self.inner.clone()
-            },
-        })
+        let mut inner = self.inner.clone();
+        inner.config = inner.config.with_solver(parse_solver(solver)?);
+        Ok(Self { inner })
     }
 
     /// Plans and executes the scenario (the interpreter is released meanwhile).
@@ -230,38 +233,38 @@ impl PyScenario {
     /// Gravitational parameter, m^3/s^2.
     #[getter]
     fn mu(&self) -> f64 {
-        self.inner.mu
+        self.inner.config.mu
     }
 
     /// Burn spacing in true longitude, deg: 360 / burns_per_revolution (the spacing given, which
     /// divides 360 deg, without the round-off of its conversion to radians and back).
     #[getter]
     fn burn_spacing_deg(&self) -> PyResult<f64> {
-        Ok(360.0 / burn_count(self.inner.burn_spacing).py()? as f64)
+        Ok(360.0 / burn_count(self.inner.config.burn_spacing).py()? as f64)
     }
 
     /// Burns per correction orbit, 360 / burn_spacing_deg.
     #[getter]
     fn burns_per_revolution(&self) -> PyResult<usize> {
-        burn_count(self.inner.burn_spacing).py()
+        burn_count(self.inner.config.burn_spacing).py()
     }
 
     /// Correction orbits.
     #[getter]
     fn revolutions(&self) -> usize {
-        self.inner.revolutions
+        self.inner.config.revolutions
     }
 
     /// "feedback" or "shooting".
     #[getter]
     fn strategy(&self) -> &'static str {
-        strategy_name(self.inner.strategy)
+        self.inner.config.strategy.as_str()
     }
 
     /// "structured" or "clarabel".
     #[getter]
     fn solver(&self) -> &'static str {
-        self.inner.solver.as_str()
+        self.inner.config.solver.kind.as_str()
     }
 
     /// The initial inertial state (r [m], v [m/s]), each (3,).
@@ -283,10 +286,10 @@ impl PyScenario {
             s.name
                 .as_ref()
                 .map_or("None".to_string(), |n| format!("{n:?}")),
-            strategy_name(s.strategy),
-            burn_count(s.burn_spacing).map_or(f64::NAN, |n| 360.0 / n as f64),
-            s.revolutions,
-            s.mu
+            s.config.strategy,
+            burn_count(s.config.burn_spacing).map_or(f64::NAN, |n| 360.0 / n as f64),
+            s.config.revolutions,
+            s.config.mu
         )
     }
 }
@@ -303,9 +306,28 @@ pub(crate) struct PyPlan {
     scenario: Scenario,
     plan: Plan,
     json: PyOnceLock<String>,
+    history: PyOnceLock<Vec<HistorySample>>,
 }
 
 impl PyPlan {
+    fn new(scenario: Scenario, plan: Plan) -> Self {
+        Self {
+            scenario,
+            plan,
+            json: PyOnceLock::new(),
+            history: PyOnceLock::new(),
+        }
+    }
+
+    /// The element history at the scenario's step, sampled on first use.
+    fn history(&self, py: Python<'_>) -> PyResult<&[HistorySample]> {
+        self.history
+            .get_or_try_init(py, || {
+                self.plan.history(self.scenario.config.history_step).py()
+            })
+            .map(Vec::as_slice)
+    }
+
     fn per_revolution(&self, pick: impl Fn(&nsel_core::plan::RevolutionReport) -> f64) -> Vec<f64> {
         self.plan.revolutions.iter().map(pick).collect()
     }
@@ -395,7 +417,7 @@ impl PyPlan {
     /// Burns per correction orbit.
     #[getter]
     fn burns_per_revolution(&self) -> PyResult<usize> {
-        burn_count(self.scenario.burn_spacing).py()
+        burn_count(self.scenario.config.burn_spacing).py()
     }
 
     /// Revolution of each burn, from 0, int64 (N,).
@@ -469,30 +491,39 @@ impl PyPlan {
         self.plan.final_time
     }
 
+    /// Whether every final error is within the plan's tolerance (|da| <= 1 m, 1e-9 in xi, eta,
+    /// zeta, psi by default); a feedback plan with too few orbits ends outside it.
+    #[getter]
+    fn converged(&self) -> bool {
+        self.plan.converged()
+    }
+
     /// Times of the history samples since the start, s, (n,): the start, after every burn, and
     /// in between at most 5 deg of mean longitude apart.
     #[getter]
-    fn history_time<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        vec_out(py, self.plan.history.iter().map(|h| h.t).collect())
+    fn history_time<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        Ok(vec_out(py, self.history(py)?.iter().map(|h| h.t).collect()))
     }
 
     /// Osculating classical elements along the trajectory (a [m], e, i, raan, argp, f [rad]),
     /// (n, 6).
     #[getter]
-    fn history_classical<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        let h = &self.plan.history;
-        matrix_out(py, h.len(), 6, |i, j| {
+    fn history_classical<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let h = self.history(py)?;
+        Ok(matrix_out(py, h.len(), 6, |i, j| {
             let c = &h[i].classical;
             [c.a, c.e, c.i, c.raan, c.argp, c.f][j]
-        })
+        }))
     }
 
     /// Osculating nonsingular elements along the trajectory (a [m], xi, eta, zeta, psi,
     /// lambda [rad]), (n, 6).
     #[getter]
-    fn history_nonsingular<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        let h = &self.plan.history;
-        matrix_out(py, h.len(), 6, |i, j| h[i].nonsingular.to_array()[j])
+    fn history_nonsingular<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let h = self.history(py)?;
+        Ok(matrix_out(py, h.len(), 6, |i, j| {
+            h[i].nonsingular.to_array()[j]
+        }))
     }
 
     /// Classical element errors along the trajectory, achieved - target (a [m], e, i, raan,
@@ -502,8 +533,7 @@ impl PyPlan {
     fn history_error<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let target = self.plan.target.to_classical().py()?;
         let errors: Vec<ElementErrors> = self
-            .plan
-            .history
+            .history(py)?
             .iter()
             .map(|h| ElementErrors::between(&h.classical, &target))
             .collect();
@@ -558,7 +588,7 @@ impl PyPlan {
                 .name
                 .as_ref()
                 .map_or("None".to_string(), |n| format!("{n:?}")),
-            strategy_name(self.scenario.strategy),
+            self.scenario.config.strategy,
             self.plan.revolutions.len(),
             self.plan.burns.len(),
             self.plan.total_dv()
@@ -603,7 +633,7 @@ pub(crate) fn plan(
     initial: &Bound<'_, PyAny>,
     target: &Bound<'_, PyAny>,
     burn_spacing_deg: f64,
-    revolutions: i64,
+    revolutions: &Bound<'_, PyAny>,
     mu: f64,
     strategy: &str,
     solver: &str,

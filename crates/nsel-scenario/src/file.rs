@@ -58,4 +58,5 @@ pub(crate) struct PlanTable {
     pub revolutions: Option<i64>,
     pub strategy: Option<String>,
     pub solver: Option<String>,
+    pub min_radius_km: Option<f64>,
 }

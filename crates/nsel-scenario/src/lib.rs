@@ -12,4 +12,4 @@ pub mod report;
 mod scenario;
 
 pub use error::ScenarioError;
-pub use scenario::{Initial, Scenario, parse_strategy};
+pub use scenario::{Initial, MAX_SCENARIO_BYTES, Scenario, config_error_key};

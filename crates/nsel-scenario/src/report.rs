@@ -1,7 +1,7 @@
 //! The JSON report of a plan: the schema the CLI prints with `--format json` and the Python
 //! `Plan.to_dict()` returns. Units are in the key names.
 
-use nsel_core::plan::{Plan, Strategy};
+use nsel_core::plan::Plan;
 use nsel_core::validation::AccuracyReport;
 use serde::Serialize;
 
@@ -24,6 +24,10 @@ pub struct PlanReport {
     pub burn_spacing_deg: f64,
     /// Burns per correction orbit.
     pub burns_per_revolution: usize,
+    /// Whether every final error is within `tolerance`.
+    pub converged: bool,
+    /// The tolerance of `converged`.
+    pub tolerance: ToleranceJson,
     /// Total velocity change, m/s.
     pub total_dv_m_s: f64,
     /// Sum of the certified per-orbit lower bounds, m/s.
@@ -61,6 +65,18 @@ pub struct RevolutionJson {
     pub shooting_iterations: usize,
     /// Error left at the end of the orbit, target - achieved, (a [m], xi, eta, zeta, psi).
     pub residual: [f64; 5],
+    /// Elements the orbit's burns cannot move, left out of its solve (their requested change was
+    /// within the tolerance).
+    pub dropped_elements: Vec<&'static str>,
+}
+
+/// When a plan counts as converged.
+#[derive(Debug, Serialize)]
+pub struct ToleranceJson {
+    /// |da|, m.
+    pub a_m: f64,
+    /// xi, eta, zeta, psi.
+    pub elements: f64,
 }
 
 /// One burn.
@@ -140,14 +156,6 @@ pub struct HistoryJson {
     pub f_deg: f64,
 }
 
-/// The name of a strategy in files and reports.
-pub fn strategy_name(s: Strategy) -> &'static str {
-    match s {
-        Strategy::Feedback => "feedback",
-        Strategy::Shooting => "shooting",
-    }
-}
-
 /// Builds the report of `plan`, planned from `scenario`.
 ///
 /// # Errors
@@ -155,13 +163,19 @@ pub fn strategy_name(s: Strategy) -> &'static str {
 pub fn plan_report(scenario: &Scenario, plan: &Plan) -> nsel_core::Result<PlanReport> {
     let err = plan.final_error()?;
     let ns = plan.final_error_nonsingular();
+    let config = &scenario.config;
     Ok(PlanReport {
         name: scenario.name.clone(),
-        strategy: strategy_name(scenario.strategy),
-        solver: scenario.solver.as_str(),
-        mu_km3_s2: scenario.mu * 1e-9,
-        burn_spacing_deg: scenario.burn_spacing * DEG,
-        burns_per_revolution: nsel_core::plan::burn_count(scenario.burn_spacing)?,
+        strategy: config.strategy.as_str(),
+        solver: config.solver.kind.as_str(),
+        mu_km3_s2: config.mu * 1e-9,
+        burn_spacing_deg: config.burn_spacing * DEG,
+        burns_per_revolution: nsel_core::plan::burn_count(config.burn_spacing)?,
+        converged: plan.converged(),
+        tolerance: ToleranceJson {
+            a_m: plan.tolerance.a,
+            elements: plan.tolerance.elements,
+        },
         total_dv_m_s: plan.total_dv(),
         total_lower_bound_m_s: plan.total_lower_bound(),
         revolutions: plan
@@ -176,6 +190,7 @@ pub fn plan_report(scenario: &Scenario, plan: &Plan) -> nsel_core::Result<PlanRe
                 iterations: r.solution.iterations,
                 shooting_iterations: r.shooting_iterations,
                 residual: r.residual,
+                dropped_elements: r.solution.dropped.names().collect(),
             })
             .collect(),
         burns: plan
@@ -210,7 +225,7 @@ pub fn plan_report(scenario: &Scenario, plan: &Plan) -> nsel_core::Result<PlanRe
             v_m_s: plan.final_state.v.into(),
         },
         history: plan
-            .history
+            .history(config.history_step)?
             .iter()
             .map(|h| HistoryJson {
                 t_s: h.t,

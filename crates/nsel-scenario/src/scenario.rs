@@ -1,7 +1,11 @@
+use std::io::Read;
+use std::ops::ControlFlow;
 use std::path::{Path, PathBuf};
 
 use nsel_core::plan::examples::paper_example;
-use nsel_core::plan::{Plan, PlanConfig, SolverKind, Strategy, TargetElements, burn_count, plan};
+use nsel_core::plan::{
+    Plan, PlanConfig, RevolutionReport, SolverKind, Strategy, TargetElements, plan, plan_observed,
+};
 use nsel_core::{CartesianState, ClassicalElements, MU_EARTH};
 
 use crate::ScenarioError;
@@ -21,34 +25,47 @@ pub enum Initial {
 pub struct Scenario {
     /// Optional name.
     pub name: Option<String>,
-    /// Gravitational parameter, m^3/s^2.
-    pub mu: f64,
     /// Where the deputy starts.
     pub initial: Initial,
     /// The controlled target elements.
     pub target: TargetElements,
-    /// Burn spacing in true longitude, rad.
-    pub burn_spacing: f64,
-    /// Correction orbits.
-    pub revolutions: usize,
-    /// Feedback or shooting.
-    pub strategy: Strategy,
-    /// The SOCP back end.
-    pub solver: SolverKind,
+    /// The planner settings (mu, spacing, revolutions, strategy, solver, tolerances), validated.
+    pub config: PlanConfig,
 }
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
 
+/// Largest scenario file read, bytes (1 MiB: a scenario is a few hundred bytes).
+pub const MAX_SCENARIO_BYTES: u64 = 1 << 20;
+
 impl Scenario {
-    /// Reads a scenario file: JSON if the name ends in `.json`, TOML otherwise.
+    /// Reads a scenario file: JSON if the name ends in `.json`, TOML otherwise. At most
+    /// [`MAX_SCENARIO_BYTES`] are read.
     ///
     /// # Errors
     /// [`ScenarioError`] naming the file, the key and the problem.
     pub fn from_path(path: &Path) -> Result<Self, ScenarioError> {
-        let text = std::fs::read_to_string(path).map_err(|e| ScenarioError::Io {
+        let io = |e: std::io::Error| ScenarioError::Io {
             path: path.to_path_buf(),
             message: e.to_string(),
             not_found: e.kind() == std::io::ErrorKind::NotFound,
+        };
+        let file = std::fs::File::open(path).map_err(io)?;
+        let mut bytes = Vec::new();
+        file.take(MAX_SCENARIO_BYTES + 1)
+            .read_to_end(&mut bytes)
+            .map_err(io)?;
+        if bytes.len() as u64 > MAX_SCENARIO_BYTES {
+            return Err(ScenarioError::Syntax {
+                path: path.to_path_buf(),
+                message: format!(
+                    "the file is larger than {MAX_SCENARIO_BYTES} bytes, the limit for a scenario"
+                ),
+            });
+        }
+        let text = String::from_utf8(bytes).map_err(|e| ScenarioError::Syntax {
+            path: path.to_path_buf(),
+            message: format!("not UTF-8 text: {e}"),
         })?;
         let json = path
             .extension()
@@ -56,7 +73,8 @@ impl Scenario {
         Self::parse(&text, json, path)
     }
 
-    /// Parses scenario text; `origin` names it in error messages.
+    /// Parses scenario text; `origin` names it in error messages. A leading UTF-8 byte-order mark
+    /// is ignored, in TOML and JSON alike.
     ///
     /// # Errors
     /// [`ScenarioError`] naming `origin`, the key and the problem.
@@ -65,6 +83,12 @@ impl Scenario {
             path: origin.to_path_buf(),
             message,
         };
+        if text.len() as u64 > MAX_SCENARIO_BYTES {
+            return Err(syntax(format!(
+                "the text is larger than {MAX_SCENARIO_BYTES} bytes, the limit for a scenario"
+            )));
+        }
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let file: ScenarioFile = if json {
             serde_json::from_str(text).map_err(|e| syntax(e.to_string()))?
         } else {
@@ -84,13 +108,9 @@ impl Scenario {
         let s = paper_example(k)?;
         Ok(Self {
             name: Some(format!("paper-example-{k}")),
-            mu: MU_EARTH,
             initial: Initial::Classical(s.initial),
             target: s.target_elements()?,
-            burn_spacing: s.burn_spacing,
-            revolutions: s.revolutions,
-            strategy: Strategy::Feedback,
-            solver: SolverKind::default(),
+            config: PlanConfig::new(s.burn_spacing, s.revolutions),
         })
     }
 
@@ -100,19 +120,9 @@ impl Scenario {
     /// Never for a validated scenario.
     pub fn initial_state(&self) -> nsel_core::Result<CartesianState> {
         match self.initial {
-            Initial::Classical(c) => CartesianState::from_classical(&c, self.mu),
+            Initial::Classical(c) => CartesianState::from_classical(&c, self.config.mu),
             Initial::Cartesian(s) => Ok(s),
         }
-    }
-
-    /// The planner settings of this scenario.
-    pub fn plan_config(&self) -> PlanConfig {
-        PlanConfig {
-            mu: self.mu,
-            ..PlanConfig::new(self.burn_spacing, self.revolutions)
-        }
-        .with_strategy(self.strategy)
-        .with_solver(self.solver)
     }
 
     /// Plans and executes the scenario.
@@ -120,16 +130,36 @@ impl Scenario {
     /// # Errors
     /// As [`nsel_core::plan::plan`].
     pub fn plan(&self) -> nsel_core::Result<Plan> {
-        plan(&self.initial_state()?, &self.target, &self.plan_config())
+        plan(&self.initial_state()?, &self.target, &self.config)
+    }
+
+    /// As [`Scenario::plan`], with an observer called after each correction orbit (see
+    /// [`nsel_core::plan::plan_observed`]).
+    ///
+    /// # Errors
+    /// As [`nsel_core::plan::plan_observed`].
+    pub fn plan_observed(
+        &self,
+        observer: &mut dyn FnMut(&RevolutionReport) -> ControlFlow<()>,
+    ) -> nsel_core::Result<Plan> {
+        plan_observed(&self.initial_state()?, &self.target, &self.config, observer)
     }
 }
 
-/// Parses the strategy names of scenario files, `feedback` and `shooting`.
-pub fn parse_strategy(s: &str) -> Option<Strategy> {
-    match s {
-        "feedback" => Some(Strategy::Feedback),
-        "shooting" => Some(Strategy::Shooting),
-        _ => None,
+/// The scenario key that a planner-settings error is about, as `table.key`.
+pub fn config_error_key(error: &nsel_core::Error, config: &PlanConfig) -> &'static str {
+    use nsel_core::Error as E;
+    match error {
+        E::BurnSpacing { .. } => "plan.burn_spacing_deg",
+        // One orbit's burns over the cap: the spacing is too fine, not the revolutions too many.
+        E::TooManyBurns { .. } if config.revolutions == 1 => "plan.burn_spacing_deg",
+        E::TooManyBurns { .. } | E::Revolutions { .. } => "plan.revolutions",
+        E::OutOfDomain { field, .. } | E::NonFinite { field, .. } => match *field {
+            "mu" => "mu_km3_s2",
+            "min_radius" => "plan.min_radius_km",
+            _ => "plan",
+        },
+        _ => "plan",
     }
 }
 
@@ -183,7 +213,14 @@ impl Builder {
     fn build(&self, file: ScenarioFile) -> Result<Scenario, ScenarioError> {
         let mu = match file.mu_km3_s2 {
             None => MU_EARTH,
-            Some(m) => self.ranged("mu_km3_s2", Some(m), |x| x > 0.0, "must be > 0")? * 1e9,
+            Some(m) => {
+                self.ranged(
+                    "mu_km3_s2",
+                    Some(m),
+                    |x| x > 0.0 && (x * 1e9).is_finite(),
+                    "must be > 0 and below 1e299",
+                )? * 1e9
+            }
         };
         let initial_table = file
             .initial
@@ -208,16 +245,12 @@ impl Builder {
         let plan = file
             .plan
             .ok_or_else(|| self.key_error("plan", "missing table [plan]"))?;
-        let (burn_spacing, revolutions, strategy, solver) = self.plan(&plan)?;
+        let config = self.plan(&plan, mu)?;
         Ok(Scenario {
             name: file.name,
-            mu,
             initial,
             target,
-            burn_spacing,
-            revolutions,
-            strategy,
-            solver,
+            config,
         })
     }
 
@@ -327,10 +360,8 @@ impl Builder {
             .map_err(|e| self.value_error("change", format!("the target it gives is invalid: {e}")))
     }
 
-    fn plan(&self, p: &PlanTable) -> Result<(f64, usize, Strategy, SolverKind), ScenarioError> {
+    fn plan(&self, p: &PlanTable, mu: f64) -> Result<PlanConfig, ScenarioError> {
         let spacing_deg = self.required("plan.burn_spacing_deg", p.burn_spacing_deg)?;
-        burn_count(spacing_deg * DEG)
-            .map_err(|e| self.value_error("plan.burn_spacing_deg", e.to_string()))?;
         let revolutions = p
             .revolutions
             .ok_or_else(|| self.key_error("plan.revolutions", "missing key"))?;
@@ -341,28 +372,28 @@ impl Builder {
             ));
         }
         let revolutions = usize::try_from(revolutions).unwrap_or(usize::MAX);
-        // The burn cap, as the planner checks it.
-        PlanConfig::new(spacing_deg * DEG, revolutions)
+        let mut config = PlanConfig {
+            mu,
+            ..PlanConfig::new(spacing_deg * DEG, revolutions)
+        };
+        if let Some(s) = &p.strategy {
+            config.strategy = s
+                .parse::<Strategy>()
+                .map_err(|e| self.value_error("plan.strategy", format!("{s:?}: {e}")))?;
+        }
+        if let Some(s) = &p.solver {
+            config = config.with_solver(
+                s.parse::<SolverKind>()
+                    .map_err(|e| self.value_error("plan.solver", format!("{s:?}: {e}")))?,
+            );
+        }
+        if let Some(r) = p.min_radius_km {
+            config.min_radius =
+                self.ranged("plan.min_radius_km", Some(r), |x| x >= 0.0, "must be >= 0")? * 1e3;
+        }
+        config
             .validate()
-            .map_err(|e| self.value_error("plan.revolutions", e.to_string()))?;
-        let strategy = match &p.strategy {
-            None => Strategy::Feedback,
-            Some(s) => parse_strategy(s).ok_or_else(|| {
-                self.value_error(
-                    "plan.strategy",
-                    format!("unknown strategy {s:?}: use \"feedback\" or \"shooting\""),
-                )
-            })?,
-        };
-        let solver = match &p.solver {
-            None => SolverKind::default(),
-            Some(s) => SolverKind::parse(s).ok_or_else(|| {
-                self.value_error(
-                    "plan.solver",
-                    format!("unknown solver {s:?}: use \"structured\" or \"clarabel\""),
-                )
-            })?,
-        };
-        Ok((spacing_deg * DEG, revolutions, strategy, solver))
+            .map_err(|e| self.value_error(config_error_key(&e, &config), e.to_string()))?;
+        Ok(config)
     }
 }

@@ -82,8 +82,12 @@ pub fn solve_clarabel(
     let v: Vec<f64> = (0..n)
         .flat_map(|j| x[4 * j + 1..4 * j + 4].iter().copied())
         .collect();
-    // Clarabel's dual objective is -b.z; with b = (de', 0) the multiplier is p = -z[..5].
-    let p = -Vector5::from_column_slice(&z[..5]);
+    // Clarabel's dual objective is -b.z; with b = (de', 0) the multiplier is p = -z over the
+    // equality rows (zero on dropped rows).
+    let mut p = Vector5::zeros();
+    for (r, &i) in program.equality_rows.iter().enumerate() {
+        p[i] = -z[r];
+    }
     problem.finish(&v, &p, status, iterations)
 }
 

@@ -6,15 +6,16 @@
 //! * [`structured`]: the structured active-set interior-point back end (no_std, the default);
 //! * [`clarabel_backend`] (feature `clarabel`): the Clarabel back end, the reference;
 //! * [`solve`]: the choice of back end, and [`solve_impulses`] for your own B;
-//! * [`feedback`]: correction orbits planned from the executed state, executed exactly.
+//! * [`flight`]: correction orbits planned from the executed state, executed exactly.
 //!
 //! Everything but the Clarabel back end builds without `std` (`--no-default-features --features
 //! libm`), the whole planner included.
 
 pub mod control;
 pub mod examples;
-pub mod feedback;
+pub mod flight;
 pub mod problem;
+pub mod rows;
 pub mod solve;
 pub mod structured;
 pub mod target;
@@ -23,11 +24,12 @@ pub mod target;
 pub mod clarabel_backend;
 
 pub use control::{burn_count, burn_longitudes, control_matrix};
-pub use feedback::{
-    Burn, ElementErrors, HistorySample, Plan, PlanConfig, RevolutionReport, ShootingOptions,
-    Strategy, plan,
+pub use flight::{
+    Burn, EARTH_RADIUS, ElementErrors, HistorySample, MAX_BURNS, Plan, PlanConfig,
+    RevolutionReport, ShootingOptions, Strategy, TargetTolerance, plan, plan_observed,
 };
 pub use problem::{Cone, ConicProgram, ImpulseProblem, ImpulseSolution};
+pub use rows::{ELEMENT_NAMES, RowSet};
 pub use solve::{SolverKind, SolverOptions, solve, solve_impulses};
 pub use structured::{StructuredOptions, solve_structured};
 pub use target::TargetElements;

@@ -10,7 +10,21 @@
 //!
 //! The rows of B mix metres (a) with dimensionless elements, so the problem is equilibrated before
 //! any solver sees it: each row is divided by its largest entry and the velocity unit is chosen so
-//! the scaled right-hand side has unit size. The optimum does not depend on the units the caller
+//! the scaled right-hand side has unit size.
+//!
+//! # Rows the burns cannot move
+//! Equilibration must not turn round-off into a constraint. With burns at 180 and 360 deg of true
+//! longitude and raan = 0, for example, the zeta row of B is sin(lambda) round-off (~1e-20): scaled
+//! to unit size it would demand a zeta change that the burns cannot physically make, and the
+//! "optimal" plan would spend tens of m/s against it. So an entry of B counts as zero when it is
+//! below [`ROUND_OFF`] times the 2-norm of its column (the column is computed from terms of that
+//! size, so a smaller entry cannot be told from their round-off), and a row whose entries all count
+//! as zero is one the burns cannot move. Such a row is dropped (its scale is 0, so solvers see a
+//! zero row and a zero target) when the requested change there is within the caller's tolerance
+//! ([`ImpulseProblem::with_tolerance`]; exactly zero for [`ImpulseProblem::new`]), and the solution
+//! says so in [`ImpulseSolution::dropped`]; otherwise the problem is [`Error::Unreachable`], naming
+//! the elements. The test is relative to each column's own scale, so it holds in any units whose
+//! rows differ by less than about 1e10 (SI differ by about 1e8 at GEO). The optimum does not depend on the units the caller
 //! uses; the scaling is undone in [`ImpulseProblem::finish`], which also projects the solver's dv
 //! onto `B dv = de` and recomputes the certificate from the dual vector alone.
 
@@ -19,7 +33,11 @@ use alloc::vec::Vec;
 use nalgebra::{DMatrix, Matrix5, SymmetricEigen, Vector5};
 
 use crate::math::{require_finite_result, sqrt};
+use crate::plan::rows::RowSet;
 use crate::{Error, Result, SolverStatus};
+
+/// An entry of B below this fraction of its column's 2-norm is round-off (1000 machine epsilons).
+pub const ROUND_OFF: f64 = 1e3 * f64::EPSILON;
 
 /// Relative size below which an eigenvalue of `B B^T` counts as zero (the direction is unreachable).
 const NULL_EIGENVALUE: f64 = 1e-13;
@@ -55,6 +73,8 @@ pub struct ConicProgram {
     pub b: Vec<f64>,
     /// Cones, in row order.
     pub cones: Vec<Cone>,
+    /// The element row (of B, 0-4) of each equality row, in order: the rows not dropped.
+    pub equality_rows: Vec<usize>,
 }
 
 /// The solved impulse problem, in the caller's units (m/s for dv).
@@ -74,6 +94,9 @@ pub struct ImpulseSolution {
     pub status: SolverStatus,
     /// Solver iterations.
     pub iterations: u32,
+    /// Rows of B that the burns cannot move and whose requested change was within tolerance: they
+    /// were left out of the problem, and their change is not made.
+    pub dropped: RowSet,
 }
 
 impl ImpulseSolution {
@@ -100,16 +123,35 @@ pub struct ImpulseProblem {
     de: Vector5<f64>,
     row_scale: Vector5<f64>,
     velocity_scale: f64,
+    /// Rows the burns cannot move, left out (their row scale is 0).
+    dropped: RowSet,
     /// Eigen-decomposition of B' B'^T, for the range test and the projection.
     gram: SymmetricEigen<f64, nalgebra::Const<5>>,
 }
 
 impl ImpulseProblem {
-    /// Validates and equilibrates `B` (5 x 3N, Eq 90) and `de` (a [m], xi, eta, zeta, psi).
+    /// Validates and equilibrates `B` (5 x 3N, Eq 90) and `de` (a [m], xi, eta, zeta, psi). A row
+    /// the burns cannot move (see the module docs) is dropped only where de is exactly zero.
     ///
     /// # Errors
-    /// [`Error::Dimension`] if B is not 5 x 3N with N >= 1; [`Error::NonFinite`] for NaN or inf.
+    /// [`Error::Dimension`] if B is not 5 x 3N with N >= 1; [`Error::NonFinite`] for NaN or inf;
+    /// [`Error::Unreachable`] for a non-zero change in a row the burns cannot move.
     pub fn new(b: &DMatrix<f64>, de: &Vector5<f64>) -> Result<Self> {
+        Self::with_tolerance(b, de, &Vector5::zeros())
+    }
+
+    /// As [`ImpulseProblem::new`], but a row the burns cannot move is dropped when
+    /// `|de_i| <= negligible_i` (in the row's units: m for a, dimensionless otherwise), as a planner
+    /// does for a change below its target tolerance.
+    ///
+    /// # Errors
+    /// As [`ImpulseProblem::new`]; [`Error::NonFinite`] or [`Error::OutOfDomain`] for a negative or
+    /// non-finite tolerance.
+    pub fn with_tolerance(
+        b: &DMatrix<f64>,
+        de: &Vector5<f64>,
+        negligible: &Vector5<f64>,
+    ) -> Result<Self> {
         if b.nrows() != 5 {
             return Err(Error::Dimension {
                 what: "rows of B",
@@ -124,29 +166,31 @@ impl ImpulseProblem {
                 got: b.ncols(),
             });
         }
-        if let Some(&value) = de.iter().find(|x| !x.is_finite()) {
-            return Err(Error::NonFinite { field: "de", value });
-        }
-        // One pass for finiteness and the row maxima, one to scale (B is column-major, 5 rows).
+        // One pass for finiteness, the row maxima and which rows rise above round-off (B is
+        // column-major, 5 rows).
         let mut row_max = [0.0f64; 5];
+        let mut moved = [false; 5];
         for col in b.as_slice().chunks_exact(5) {
-            for (m, &x) in row_max.iter_mut().zip(col) {
+            let mut norm2 = 0.0;
+            for &x in col {
                 if !x.is_finite() {
                     return Err(Error::NonFinite {
                         field: "B",
                         value: x,
                     });
                 }
+                norm2 += x * x;
+            }
+            let floor = ROUND_OFF * sqrt(norm2);
+            for ((m, moves), &x) in row_max.iter_mut().zip(&mut moved).zip(col) {
                 *m = m.max(x.abs());
+                *moves |= x.abs() > floor;
             }
         }
-        let row_scale = Vector5::from_fn(|i, _| {
-            if row_max[i] > 0.0 {
-                1.0 / row_max[i]
-            } else {
-                1.0
-            }
-        });
+        let dropped = (0..5)
+            .filter(|&i| !moved[i])
+            .fold(RowSet::EMPTY, RowSet::with);
+        let row_scale = Vector5::from_fn(|i, _| if moved[i] { 1.0 / row_max[i] } else { 0.0 });
         // The scaled copy and its Gram matrix B' B'^T in one pass.
         let mut values = Vec::with_capacity(b.len());
         let mut upper = [0.0f64; 15];
@@ -156,21 +200,55 @@ impl ImpulseProblem {
             values.extend_from_slice(&c);
         }
         let scaled = DMatrix::from_vec(5, b.ncols(), values);
-        let de_rows = de.component_mul(&row_scale);
-        let velocity_scale = de_rows.amax();
-        let de_scaled = if velocity_scale > 0.0 {
-            de_rows / velocity_scale
+        let gram = SymmetricEigen::new(symmetric_from_upper(&upper));
+        let mut problem = Self {
+            b: scaled,
+            de: Vector5::zeros(),
+            row_scale,
+            velocity_scale: 0.0,
+            dropped,
+            gram,
+        };
+        problem.update_de(de, negligible)?;
+        Ok(problem)
+    }
+
+    /// Replaces de in place, keeping B, its scaling and its Gram matrix (as Clarabel's `update_b`):
+    /// the shooting iteration changes only de.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] for NaN or inf; [`Error::OutOfDomain`] for a negative or non-finite
+    /// tolerance; [`Error::Unreachable`] for a change above `negligible` in a row the burns cannot
+    /// move. The problem is unchanged on error.
+    pub fn update_de(&mut self, de: &Vector5<f64>, negligible: &Vector5<f64>) -> Result<()> {
+        if let Some(&value) = de.iter().find(|x| !x.is_finite()) {
+            return Err(Error::NonFinite { field: "de", value });
+        }
+        if let Some(&value) = negligible.iter().find(|x| !(x.is_finite() && **x >= 0.0)) {
+            return Err(Error::OutOfDomain {
+                field: "negligible change",
+                value,
+                expected: "finite and >= 0",
+            });
+        }
+        let unreachable = self
+            .dropped
+            .iter()
+            .filter(|&i| de[i].abs() > negligible[i])
+            .fold(RowSet::EMPTY, RowSet::with);
+        if !unreachable.is_empty() {
+            return Err(Error::Unreachable {
+                elements: unreachable,
+            });
+        }
+        let de_rows = de.component_mul(&self.row_scale);
+        self.velocity_scale = de_rows.amax();
+        self.de = if self.velocity_scale > 0.0 {
+            de_rows / self.velocity_scale
         } else {
             de_rows
         };
-        let gram = SymmetricEigen::new(symmetric_from_upper(&upper));
-        Ok(Self {
-            b: scaled,
-            de: de_scaled,
-            row_scale,
-            velocity_scale,
-            gram,
-        })
+        Ok(())
     }
 
     /// Number of burns N.
@@ -188,9 +266,14 @@ impl ImpulseProblem {
         &self.de
     }
 
-    /// The row scale D.
+    /// The row scale D (0 for a dropped row).
     pub fn row_scale(&self) -> &Vector5<f64> {
         &self.row_scale
+    }
+
+    /// The rows the burns cannot move, left out of the problem.
+    pub fn dropped(&self) -> RowSet {
+        self.dropped
     }
 
     /// The velocity unit sigma, m/s: dv = sigma v.
@@ -240,31 +323,36 @@ impl ImpulseProblem {
             constraint_residual: 0.0,
             status: SolverStatus::Solved,
             iterations: 0,
+            dropped: self.dropped,
         }
     }
 
-    /// The SOCP in conic form. Variables are (t_1, v_1, ..., t_N, v_N), 4 per burn; the first five
-    /// rows are the zero cone `B' v = de'`, then one 4-dimensional second-order cone `(t_j, v_j)`
-    /// per burn; the cost is `sum t_j`.
+    /// The SOCP in conic form. Variables are (t_1, v_1, ..., t_N, v_N), 4 per burn; the first
+    /// rows are the zero cone `B' v = de'` over the rows that are not dropped (listed in
+    /// [`ConicProgram::equality_rows`]), then one 4-dimensional second-order cone `(t_j, v_j)` per
+    /// burn; the cost is `sum t_j`.
     pub fn conic_program(&self) -> ConicProgram {
         let n = self.burns();
-        let (rows, cols) = (5 + 4 * n, 4 * n);
+        let equality_rows: Vec<usize> = (0..5).filter(|&i| !self.dropped.contains(i)).collect();
+        let m = equality_rows.len();
+        let (rows, cols) = (m + 4 * n, 4 * n);
         let mut col_ptr = Vec::with_capacity(cols + 1);
-        let mut row_idx = Vec::with_capacity(n * 19);
-        let mut values = Vec::with_capacity(n * 19);
+        let mut row_idx = Vec::with_capacity(n * (4 + 3 * m));
+        let mut values = Vec::with_capacity(n * (4 + 3 * m));
         col_ptr.push(0);
         for j in 0..n {
-            row_idx.push(5 + 4 * j);
+            row_idx.push(m + 4 * j);
             values.push(-1.0);
             col_ptr.push(row_idx.len());
             for k in 0..3 {
-                for (i, &bij) in self.b.column(3 * j + k).iter().enumerate() {
-                    if bij != 0.0 {
-                        row_idx.push(i);
-                        values.push(bij);
+                let column = self.b.column(3 * j + k);
+                for (r, &i) in equality_rows.iter().enumerate() {
+                    if column[i] != 0.0 {
+                        row_idx.push(r);
+                        values.push(column[i]);
                     }
                 }
-                row_idx.push(5 + 4 * j + 1 + k);
+                row_idx.push(m + 4 * j + 1 + k);
                 values.push(-1.0);
                 col_ptr.push(row_idx.len());
             }
@@ -274,9 +362,11 @@ impl ImpulseProblem {
         for j in 0..n {
             q[4 * j] = 1.0;
         }
-        b[..5].copy_from_slice(self.de.as_slice());
+        for (r, &i) in equality_rows.iter().enumerate() {
+            b[r] = self.de[i];
+        }
         let mut cones = Vec::with_capacity(n + 1);
-        cones.push(Cone::Zero(5));
+        cones.push(Cone::Zero(m));
         cones.extend(core::iter::repeat_n(Cone::SecondOrder(4), n));
         ConicProgram {
             rows,
@@ -287,6 +377,7 @@ impl ImpulseProblem {
             values,
             b,
             cones,
+            equality_rows,
         }
     }
 
@@ -355,6 +446,7 @@ impl ImpulseProblem {
             constraint_residual,
             status,
             iterations,
+            dropped: self.dropped,
         })
     }
 

@@ -30,15 +30,30 @@ impl SolverKind {
             Self::Clarabel => "clarabel",
         }
     }
+}
 
-    /// Parses a name of [`SolverKind::as_str`]; `None` for an unknown name (or `"clarabel"` in a
-    /// build without the feature).
-    pub fn parse(name: &str) -> Option<Self> {
+impl core::fmt::Display for SolverKind {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+impl core::str::FromStr for SolverKind {
+    type Err = crate::Error;
+    /// Parses a name of [`SolverKind::as_str`].
+    ///
+    /// # Errors
+    /// [`crate::Error::UnknownName`] for an unknown name (or `"clarabel"` in a build without the
+    /// feature).
+    fn from_str(name: &str) -> Result<Self> {
         match name {
-            "structured" => Some(Self::Structured),
+            "structured" => Ok(Self::Structured),
             #[cfg(feature = "clarabel")]
-            "clarabel" => Some(Self::Clarabel),
-            _ => None,
+            "clarabel" => Ok(Self::Clarabel),
+            _ => Err(crate::Error::UnknownName {
+                what: "solver",
+                expected: "\"structured\" or \"clarabel\"",
+            }),
         }
     }
 }

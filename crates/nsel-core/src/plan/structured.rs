@@ -94,6 +94,8 @@ const STEP_FRACTION: f64 = 0.99;
 const NEAR_CONVERGED: f64 = 10.0;
 /// Iterative-refinement passes of each interior-point Newton solve.
 const REFINEMENTS: usize = 4;
+/// Burns within this many dual tolerances of `||B_j^T p|| = 1` are on the optimal face.
+const FACE: f64 = 100.0;
 /// Members whose weight `t_j` exceeds this fraction of the cost count as active (for the ladders
 /// and the seeding windows).
 const ACTIVE_WEIGHT: f64 = 1e-6;
@@ -184,6 +186,18 @@ pub fn solve_structured(
         }
         restricted = search.converge(&mut set, grid, fine)?;
     }
+    // A degenerate optimum (a face of optimal splits, e.g. equal tangential burns all round a
+    // circular orbit) is centred by the interior-point method over S only: which optimal burns S
+    // happens to hold would decide the split, and shooting, which re-solves with a nearby de, would
+    // hop between splits. So every burn on the optimal face joins S and S is solved again: the
+    // split is then the centre of the whole face, as the reference solver's is.
+    let level = (1.0 - FACE * options.tol_gap) * (1.0 - FACE * options.tol_gap);
+    let face: Vec<usize> = (0..grid.len)
+        .filter(|&k| search.scores[k] >= level)
+        .collect();
+    if set.insert(search.b, grid, &face) > 0 {
+        restricted = search.converge(&mut set, grid, fine)?;
+    }
     let v = set.primal(&restricted);
     problem.finish(
         &v,
@@ -202,7 +216,15 @@ fn scaled_dual(problem: &ImpulseProblem, dual: &[f64; 5]) -> Result<Vector5<f64>
             value,
         });
     }
-    Ok(Vector5::from_column_slice(dual).component_div(problem.row_scale()))
+    // `finish` reports 0 on a dropped row (scale 0), where p' is 0 too.
+    let scale = problem.row_scale();
+    Ok(Vector5::from_fn(|i, _| {
+        if scale[i] > 0.0 {
+            dual[i] / scale[i]
+        } else {
+            0.0
+        }
+    }))
 }
 
 /// Strides of the nested burn grids, coarsest first, ending with 1 (every burn). Each grid

@@ -62,6 +62,18 @@ impl TargetElements {
         }
     }
 
+    /// The target as nonsingular elements with lambda = 0.
+    pub fn elements(&self) -> NonsingularElements {
+        NonsingularElements {
+            a: self.a,
+            xi: self.xi,
+            eta: self.eta,
+            zeta: self.zeta,
+            psi: self.psi,
+            lambda: 0.0,
+        }
+    }
+
     /// The target as (a, xi, eta, zeta, psi).
     pub fn to_vector(&self) -> Vector5<f64> {
         Vector5::new(self.a, self.xi, self.eta, self.zeta, self.psi)

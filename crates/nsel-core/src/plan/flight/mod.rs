@@ -1,0 +1,173 @@
+//! Feedback over correction orbits with exact execution (Sec IV.A-B, Examples 2 and 3).
+//!
+//! At the start of each revolution the current state is converted to nonsingular elements, the
+//! remaining error over (a, xi, eta, zeta, psi) is formed, B is built at those elements (Eq 90) and
+//! the SOCP of Eq (92) is solved. The plan is then flown on the exact two-body trajectory
+//! ([`two_body`]). The next revolution starts from the state reached.
+//!
+//! Two strategies share that loop:
+//! * [`Strategy::Feedback`], the paper's: each orbit commands `de = target - current` once. The
+//!   frozen-element model of Eqs (70)-(74) leaves a residual (kilometres in a after Example 3's
+//!   first orbit) that the later orbits remove.
+//! * [`Strategy::Shooting`]: within each orbit, a fixed-point iteration on the commanded change,
+//!   `de_cmd <- de_cmd + (target - achieved)`, flying the plan on the exact trajectory each time,
+//!   until the achieved elements match the target to tolerance. It reaches the target in one orbit
+//!   and, since it hits the exact nonlinear target rather than over-correcting, spends less fuel.
+//!   The problem is built once per orbit; each iteration only updates its right-hand side.
+//!
+//! The flown burns are appended once per accepted orbit, so a plan's time is linear in its
+//! revolutions; the element history is computed on request ([`Plan::history`]).
+
+mod config;
+mod report;
+mod two_body;
+
+use alloc::vec::Vec;
+use core::ops::ControlFlow;
+
+pub use config::{
+    EARTH_RADIUS, MAX_BURNS, MAX_SHOOTING_ITERATIONS, PlanConfig, ShootingOptions, Strategy,
+    TargetTolerance,
+};
+pub use report::{Burn, ElementErrors, HistorySample, MAX_HISTORY_SAMPLES, Plan, RevolutionReport};
+use two_body::{Waypoint, fly, require_perigee};
+
+use crate::math::wrap_pi;
+use crate::plan::control::{burn_longitudes, control_matrix};
+use crate::plan::problem::ImpulseProblem;
+use crate::plan::solve::solve;
+use crate::plan::target::TargetElements;
+use crate::{CartesianState, Error, Result};
+
+/// Plans and executes `config.revolutions` correction orbits from `initial` towards `target`.
+///
+/// # Errors
+/// Invalid state, target or settings ([`Error::BurnSpacing`], [`Error::Revolutions`],
+/// [`Error::TooManyBurns`], [`Error::SubSurface`]); [`Error::Infeasible`] or
+/// [`Error::Unreachable`] if the burns cannot produce the change; [`Error::Solver`] if a solve
+/// fails; [`Error::Escaped`] if the flown orbit leaves the elliptic regime;
+/// [`Error::ShootingNotConverged`] if shooting does not reach the target within its iteration cap.
+pub fn plan(
+    initial: &CartesianState,
+    target: &TargetElements,
+    config: &PlanConfig,
+) -> Result<Plan> {
+    plan_observed(initial, target, config, &mut |_| ControlFlow::Continue(()))
+}
+
+/// As [`plan`], calling `observer` after each correction orbit; a `Break` stops the plan with
+/// [`Error::Interrupted`] (the Python bindings check for Ctrl-C there).
+///
+/// # Errors
+/// As [`plan`], and [`Error::Interrupted`].
+pub fn plan_observed(
+    initial: &CartesianState,
+    target: &TargetElements,
+    config: &PlanConfig,
+    observer: &mut dyn FnMut(&RevolutionReport) -> ControlFlow<()>,
+) -> Result<Plan> {
+    config.validate()?;
+    let mu = config.mu;
+    let start = initial.to_nonsingular(mu)?;
+    require_perigee(&start, config.min_radius, "initial orbit", None)?;
+    require_perigee(&target.elements(), config.min_radius, "target orbit", None)?;
+    let mut here = Waypoint {
+        state: *initial,
+        t: 0.0,
+        longitude: start.lambda,
+    };
+    let per_orbit = crate::plan::control::burn_count(config.burn_spacing)?;
+    let mut burns = Vec::with_capacity(per_orbit * config.revolutions);
+    let mut leg = Vec::with_capacity(per_orbit);
+    let mut revolutions = Vec::with_capacity(config.revolutions);
+    for revolution in 0..config.revolutions {
+        let report = correction_orbit(&mut here, &mut leg, revolution, target, config)?;
+        burns.append(&mut leg);
+        if observer(&report).is_break() {
+            return Err(Error::Interrupted { revolution });
+        }
+        revolutions.push(report);
+    }
+    let final_elements = unwrapped_elements(&here, mu)?;
+    Ok(Plan {
+        revolutions,
+        burns,
+        initial_state: *initial,
+        target: *target,
+        final_state: here.state,
+        final_elements,
+        final_time: here.t,
+        mu,
+        tolerance: config.tolerance,
+    })
+}
+
+/// The osculating elements at a waypoint, with the true longitude continued from its unwrapped
+/// longitude.
+fn unwrapped_elements(here: &Waypoint, mu: f64) -> Result<crate::NonsingularElements> {
+    let osculating = here.state.to_nonsingular(mu)?;
+    Ok(osculating.with_lambda(here.longitude + wrap_pi(osculating.lambda - here.longitude)))
+}
+
+/// Plans one orbit from `here` with the configured strategy, flies it, leaves its burns in `leg`
+/// and moves `here` to the end of the orbit.
+fn correction_orbit(
+    here: &mut Waypoint,
+    leg: &mut Vec<Burn>,
+    revolution: usize,
+    target: &TargetElements,
+    config: &PlanConfig,
+) -> Result<RevolutionReport> {
+    let mu = config.mu;
+    let start = unwrapped_elements(here, mu)?;
+    let b = control_matrix(&start, config.burn_spacing, mu)?;
+    let longitudes = burn_longitudes(start.lambda, config.burn_spacing)?;
+    let negligible = config.tolerance.rows();
+    let mut commanded = target.error_from(&start);
+    let mut problem = ImpulseProblem::with_tolerance(&b, &commanded, &negligible)?;
+    let mut iterations = 0;
+    let mut warm_start = None;
+    loop {
+        iterations += 1;
+        // Each shooting iteration re-solves the same B with a nearby de: warm-start from its dual.
+        let solution = solve(&problem, &config.solver, warm_start.as_ref())?;
+        warm_start = Some(solution.dual);
+        leg.clear();
+        let end = fly(
+            here,
+            revolution,
+            &longitudes,
+            &solution.dv,
+            mu,
+            config.min_radius,
+            leg,
+        )?;
+        let residual = target.error_from(&end.state.to_nonsingular(mu)?);
+        let shooting = &config.shooting;
+        let converged = residual[0].abs() < shooting.tol_a
+            && residual.rows(1, 4).amax() < shooting.tol_elements;
+        if config.strategy == Strategy::Feedback || converged {
+            let report = RevolutionReport {
+                revolution,
+                t_start: here.t,
+                commanded: commanded.into(),
+                solution,
+                shooting_iterations: iterations,
+                residual: residual.into(),
+            };
+            *here = end;
+            return Ok(report);
+        }
+        if iterations >= shooting.max_iterations {
+            return Err(Error::ShootingNotConverged {
+                iterations,
+                residual_a_m: residual[0].abs(),
+                residual_max: residual.rows(1, 4).amax(),
+                tol_a_m: shooting.tol_a,
+                tol_elements: shooting.tol_elements,
+            });
+        }
+        commanded += residual;
+        problem.update_de(&commanded, &negligible)?;
+    }
+}

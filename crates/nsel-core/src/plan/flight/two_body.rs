@@ -1,0 +1,87 @@
+//! Execution of a planned orbit on the exact two-body trajectory: coast to each burn's true
+//! longitude (Eq 95) of the orbit actually being flown, rotate dv from the local frame to inertial,
+//! add it, go on.
+
+use alloc::vec::Vec;
+
+use crate::frames::{FrameVector, Hill, HillFrame};
+use crate::kepler::propagate_to_true_longitude;
+use crate::plan::flight::report::Burn;
+use crate::{CartesianState, Error, NonsingularElements, Result};
+
+/// Where a flight stands: the state, its time since the start, and its true longitude unwrapped
+/// (so that burn longitudes increase across orbits).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Waypoint {
+    pub state: CartesianState,
+    pub t: f64,
+    pub longitude: f64,
+}
+
+/// Flies burns `dv` (local frame) at true longitudes `longitudes` from `start`, appending the burns
+/// to `burns` (which the caller clears between tries), and returns where the orbit ends.
+///
+/// # Errors
+/// [`Error::Escaped`] when a burn leaves the elliptic regime; [`Error::SubSurface`] when an orbit
+/// after a burn has its perigee below `min_radius`.
+pub(crate) fn fly(
+    start: &Waypoint,
+    revolution: usize,
+    longitudes: &[f64],
+    dv: &[[f64; 3]],
+    mu: f64,
+    min_radius: f64,
+    burns: &mut Vec<Burn>,
+) -> Result<Waypoint> {
+    let mut here = *start;
+    let mut current = start.state.to_nonsingular(mu)?;
+    for (j, (&longitude, dv)) in longitudes.iter().zip(dv).enumerate() {
+        let (dt, at) = propagate_to_true_longitude(&current, longitude, mu)?;
+        let before = CartesianState::from_nonsingular(&at, mu)?;
+        let dv_local = FrameVector::<Hill>::new(dv[0], dv[1], dv[2]);
+        let dv_inertial = HillFrame::of(&before)?.to_inertial(dv_local);
+        let after = before.with_impulse(dv_inertial);
+        current = after
+            .to_nonsingular(mu)
+            .map_err(|_| Error::Escaped { revolution })?;
+        require_perigee(&current, min_radius, "flown orbit", Some(revolution))?;
+        here = Waypoint {
+            state: after,
+            t: here.t + dt,
+            longitude,
+        };
+        burns.push(Burn {
+            revolution,
+            index: j + 1,
+            longitude,
+            t: here.t,
+            dv_local,
+            dv_inertial,
+            state_before: before,
+        });
+    }
+    Ok(here)
+}
+
+/// Checks that the perigee radius a (1 - e) of `n` is at least `min_radius`.
+///
+/// # Errors
+/// [`Error::SubSurface`] naming `what` (and the revolution, for a flown orbit).
+pub(crate) fn require_perigee(
+    n: &NonsingularElements,
+    min_radius: f64,
+    what: &'static str,
+    revolution: Option<usize>,
+) -> Result<()> {
+    let e = crate::math::hypot(n.xi, n.eta);
+    let perigee = n.a * (1.0 - e);
+    if perigee < min_radius {
+        return Err(Error::SubSurface {
+            what,
+            revolution,
+            perigee_radius_m: perigee,
+            min_radius_m: min_radius,
+        });
+    }
+    Ok(())
+}
