@@ -244,11 +244,7 @@ fn bad_input_is_a_typed_error() {
     assert!(TargetElements::from_classical(A_GEO, 1.2, 0.0, 0.0, 0.0).is_err());
     assert!(TargetElements::from_classical(A_GEO, 0.1, std::f64::consts::PI, 0.0, 0.0).is_err());
     assert!(TargetElements::from_classical(-1.0, 0.1, 0.1, 0.0, 0.0).is_err());
-    let bad_target = TargetElements {
-        a: f64::NAN,
-        ..target
-    };
-    assert!(plan(&init, &bad_target, &PlanConfig::new(5.0 * DEG, 1)).is_err());
+    assert!(TargetElements::from_nonsingular(f64::NAN, 0.0, 0.0, 0.0, 0.0).is_err());
     let bad_init = CartesianState {
         r: [f64::NAN, 0.0, 0.0].into(),
         v: init.v,

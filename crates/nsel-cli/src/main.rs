@@ -67,9 +67,9 @@ struct ValidateArgs {
     /// Orbits of the chief to propagate.
     #[arg(long, default_value_t = 5.0)]
     orbits: f64,
-    /// Samples over the span.
-    #[arg(long, default_value_t = 2000)]
-    samples: usize,
+    /// Samples over the span (1 to 10^7).
+    #[arg(long, default_value_t = 2000, value_parser = clap::value_parser!(u64).range(1..=nsel_core::validation::MAX_SAMPLES as u64))]
+    samples: u64,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -119,6 +119,7 @@ fn core_failure(origin: &str, e: nsel_core::Error) -> Failure {
         E::Infeasible { .. }
         | E::Unreachable { .. }
         | E::Solver { .. }
+        | E::SolverSetup { .. }
         | E::ShootingNotConverged { .. }
         | E::Escaped { .. }
         | E::SubSurface {
@@ -212,7 +213,8 @@ fn run_validate(args: &ValidateArgs) -> Result<(), Failure> {
         &table1_chief(),
         &table1_deputy(),
         args.orbits,
-        args.samples,
+        // At most MAX_SAMPLES by the parser above.
+        args.samples as usize,
         mu,
     )
     .map_err(|e| core_failure("validate", e))?;

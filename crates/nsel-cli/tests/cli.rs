@@ -464,3 +464,93 @@ fn bad_scenarios_give_one_line_and_a_distinct_code() {
     assert_eq!(o.status.code(), Some(65));
     assert!(stderr(&o).contains("eccentricity"));
 }
+
+/// Issue 17's hostile inputs: each is one line on stderr, a precise exit code, and no panic.
+#[test]
+fn hostile_inputs_are_rejected_precisely() {
+    let write = |name: &str, bytes: &[u8]| {
+        let path = scratch(name);
+        std::fs::write(&path, bytes).unwrap();
+        path
+    };
+    let run = |path: &Path| nsel(&["plan", path.to_str().unwrap()]);
+    let check = |o: &Output, code: i32, needle: &str| {
+        let err = stderr(o);
+        assert_eq!(o.status.code(), Some(code), "{err}");
+        assert!(!err.contains("panicked"), "{err}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+        assert!(err.contains(needle), "expected {needle:?} in {err}");
+    };
+    // Not UTF-8: bad data (65), not "cannot read" (66).
+    let mut latin1 = GOOD.as_bytes().to_vec();
+    latin1.extend_from_slice(b"# caf\xe9\n");
+    check(&run(&write("latin1.toml", &latin1)), 65, "UTF-8");
+    // Over the 1 MiB cap: refused after reading 1 MiB + 1 bytes, whatever the file's size.
+    let mut big = GOOD.as_bytes().to_vec();
+    big.resize(3 << 20, b'\n');
+    check(
+        &run(&write("big.toml", &big)),
+        65,
+        "larger than 1048576 bytes",
+    );
+    // A UTF-8 byte-order mark is accepted in JSON as in TOML.
+    let json = r#"{"initial": {"a_km": 42164.0, "e": 0.2, "i_deg": 10.0, "raan_deg": 0.0,
+        "argp_deg": 0.0, "f_deg": 0.0}, "change": {"da_km": 0.1},
+        "plan": {"burn_spacing_deg": 30.0, "revolutions": 2}}"#;
+    for (name, text) in [("bom.json", json), ("bom.toml", GOOD)] {
+        let mut bytes = b"\xef\xbb\xbf".to_vec();
+        bytes.extend_from_slice(text.as_bytes());
+        let o = run(&write(name, &bytes));
+        assert!(o.status.success(), "{name}: {}", stderr(&o));
+    }
+    // A mu that overflows in SI names its key and prints in exponent form.
+    let o = run(&write(
+        "mu.toml",
+        format!("mu_km3_s2 = 1e300\n{GOOD}").as_bytes(),
+    ));
+    check(&o, 65, "mu_km3_s2");
+    assert!(stderr(&o).contains("1e300"), "{}", stderr(&o));
+    // Too many burns in one revolution: the spacing is at fault, not the revolutions.
+    let fine = GOOD.replace(
+        "burn_spacing_deg = 30.0\nrevolutions = 2",
+        "burn_spacing_deg = 0.001\nrevolutions = 1",
+    );
+    check(
+        &run(&write("fine.toml", fine.as_bytes())),
+        65,
+        "plan.burn_spacing_deg",
+    );
+    // Burns that cannot move zeta, with a zeta change: infeasible (1), naming zeta.
+    let half = GOOD.replace("burn_spacing_deg = 30.0", "burn_spacing_deg = 180.0");
+    check(
+        &run(&write("half.toml", half.as_bytes())),
+        1,
+        "cannot change zeta",
+    );
+    // A 90 deg plane change in one orbit of 10 deg burns escapes: its own error, exit 1.
+    let plane = "[initial]\na_km = 42164.0\ne = 0.0\ni_deg = 0.0\nraan_deg = 0.0\nargp_deg = 0.0\nf_deg = 0.0\n[change]\ndi_deg = 90.0\n[plan]\nburn_spacing_deg = 10.0\nrevolutions = 3\n";
+    check(
+        &run(&write("plane.toml", plane.as_bytes())),
+        1,
+        "elliptic regime in revolution 0",
+    );
+    // A sub-surface initial orbit is bad data; min_radius_km moves the limit.
+    let low = GOOD.replace("a_km = 42164.0\ne = 0.2", "a_km = 7000.0\ne = 0.2");
+    check(
+        &run(&write("low.toml", low.as_bytes())),
+        65,
+        "initial orbit has its perigee",
+    );
+    // Feedback that ends far from its target: the report says so, and the exit code is 1.
+    let far = plane.replace("di_deg = 90.0", "da_km = -30000.0");
+    let path = write("far.toml", far.as_bytes());
+    let o = nsel(&["plan", path.to_str().unwrap(), "--format", "json"]);
+    check(&o, 1, "target was not reached");
+    let report: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(report["converged"], false);
+    // Counts are capped before any work: a usage error, at once.
+    let o = nsel(&["validate", "--samples", "18446744073709551615"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    let o = nsel(&["validate", "--samples", "1000000000000"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+}

@@ -9,6 +9,7 @@ pub type Result<T> = core::result::Result<T, Error>;
 
 /// Termination status of a conic solver, independent of any solver crate.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[non_exhaustive]
 pub enum SolverStatus {
     /// Solved to the requested tolerances.
@@ -65,7 +66,7 @@ impl fmt::Display for SolverStatus {
 #[non_exhaustive]
 pub enum Error {
     /// An input was NaN or infinite.
-    #[error("{field} must be finite, got {value}")]
+    #[error("{field} must be finite, got {}", Num(*value))]
     NonFinite {
         /// The offending field.
         field: &'static str,
@@ -73,7 +74,7 @@ pub enum Error {
         value: f64,
     },
     /// An input lies outside the domain of the element sets or of the planner.
-    #[error("{field} = {value} is out of range: {expected}")]
+    #[error("{field} = {} is out of range: {expected}", Num(*value))]
     OutOfDomain {
         /// The offending field.
         field: &'static str,
@@ -112,7 +113,10 @@ pub enum Error {
         got: usize,
     },
     /// The burn spacing is not in (0, 360] deg or does not divide 360 deg.
-    #[error("burn spacing {spacing_deg} deg must be in (0, 360] deg and divide 360 deg (to 1e-9)")]
+    #[error(
+        "burn spacing {} deg must be in (0, 360] deg and divide 360 deg (to 1e-9)",
+        Num(*spacing_deg)
+    )]
     BurnSpacing {
         /// The requested spacing, in degrees.
         spacing_deg: f64,
@@ -153,7 +157,7 @@ pub enum Error {
     /// The one-orbit shooting iteration did not reach the target within its iteration cap.
     #[error(
         "shooting did not converge in {iterations} iterations (residual: a {residual_a_m:.3e} m, tolerance {tol_a_m:.1e} m; other elements {residual_max:.3e}, tolerance {tol_elements:.1e}); {hint}",
-        hint = shooting_hint(*residual_a_m, *residual_max, *tol_a_m, *tol_elements)
+        hint = shooting_hint(*stalled, *residual_a_m, *residual_max, *tol_a_m, *tol_elements)
     )]
     ShootingNotConverged {
         /// Iterations performed.
@@ -166,6 +170,9 @@ pub enum Error {
         tol_a_m: f64,
         /// The tolerance on xi, eta, zeta, psi.
         tol_elements: f64,
+        /// Whether the last iteration failed to halve the smallest error of the earlier ones
+        /// (measured in tolerances).
+        stalled: bool,
     },
     /// A burn of the executed plan left the elliptic regime (the flown orbit became parabolic or
     /// hyperbolic).
@@ -207,6 +214,12 @@ pub enum Error {
         /// The valid names, in words.
         expected: &'static str,
     },
+    /// The conic solver rejected its settings or data; the message is the solver's own.
+    #[error("the solver rejected the problem: {message}")]
+    SolverSetup {
+        /// The solver's message.
+        message: alloc::string::String,
+    },
     /// The conic solver stopped with a status other than solved.
     #[error("the solver stopped with status {status}")]
     Solver {
@@ -215,11 +228,30 @@ pub enum Error {
     },
 }
 
-/// Why shooting stopped: stalled just above its tolerance, or far from the target.
-fn shooting_hint(a: f64, max: f64, tol_a: f64, tol: f64) -> &'static str {
-    if a <= 100.0 * tol_a && max <= 100.0 * tol {
+/// Why shooting stopped: still converging, stalled just above its tolerance, or stalled far
+/// from the target.
+fn shooting_hint(stalled: bool, a: f64, max: f64, tol_a: f64, tol: f64) -> &'static str {
+    if !stalled {
+        "it was still converging: allow more iterations"
+    } else if a <= 100.0 * tol_a && max <= 100.0 * tol {
         "it stalled just above its tolerance: loosen the shooting tolerance"
     } else {
-        "the change may be too large for one orbit: use more revolutions or the feedback strategy"
+        "it stalled: the change may be too large for one orbit; use more revolutions or the feedback strategy"
+    }
+}
+
+/// A number for messages: plain for ordinary magnitudes, in exponent form for huge or tiny ones
+/// (so 1e300 does not print as three hundred digits).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Num(pub f64);
+
+impl fmt::Display for Num {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let a = self.0.abs();
+        if self.0 == 0.0 || !a.is_finite() || (1e-4..1e15).contains(&a) {
+            write!(f, "{}", self.0)
+        } else {
+            write!(f, "{:e}", self.0)
+        }
     }
 }

@@ -23,6 +23,8 @@ pub struct Hill;
 
 /// A 3-vector tagged with the frame its components are expressed in.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(bound = ""))]
 pub struct FrameVector<F> {
     xyz: Vector3<f64>,
     frame: PhantomData<F>,

@@ -66,12 +66,16 @@ pub fn table1_deputy() -> ClassicalElements {
     }
 }
 
+/// Most samples [`linear_map_accuracy`] takes (each is a few hundred bytes).
+pub const MAX_SAMPLES: usize = 10_000_000;
+
 /// Propagates chief and deputy exactly for `orbits` chief periods and compares, at `samples + 1`
 /// evenly spaced instants, the exact Hill state (inertial differencing) with (a) the linear map
 /// `A(e_c(t)) (e_d(t) - e_c(t))` of Eq (35) and (b) HCW (Eq 36) with the chief's mean motion.
 ///
 /// # Errors
-/// Invalid elements or `mu`; `orbits` not positive and finite; `samples` of zero.
+/// Invalid elements or `mu`; `orbits` not positive and finite; `samples` outside 1 to
+/// [`MAX_SAMPLES`].
 pub fn linear_map_accuracy(
     chief: &ClassicalElements,
     deputy: &ClassicalElements,
@@ -88,11 +92,11 @@ pub fn linear_map_accuracy(
             expected: "> 0",
         });
     }
-    if samples == 0 {
+    if !(1..=MAX_SAMPLES).contains(&samples) {
         return Err(Error::OutOfDomain {
             field: "samples",
-            value: 0.0,
-            expected: ">= 1",
+            value: samples as f64,
+            expected: "1 to 10000000",
         });
     }
     let (c0, d0) = (chief.to_nonsingular()?, deputy.to_nonsingular()?);

@@ -25,10 +25,24 @@ pub(crate) enum Shape {
     Batch,
 }
 
-/// `ob` as a float64 array, or an `InvalidInputError` naming the argument.
+/// `ob` as a float64 array, or an `InvalidInputError` naming the argument. Only real numbers are
+/// read: numpy would cast complex values to their real part (and strings to numbers) silently, so
+/// an array whose dtype is not float or integer is refused.
 fn read<'py>(ob: &Bound<'py, PyAny>, name: &str) -> PyResult<ArrayIn<'py>> {
-    ob.extract::<ArrayIn<'py>>()
-        .map_err(|e| invalid_input(format!("{name}: cannot be read as a float64 array: {e}")))
+    let cannot =
+        |e: PyErr| invalid_input(format!("{name}: cannot be read as a float64 array: {e}"));
+    let kind: String = ob
+        .py()
+        .import("numpy")?
+        .call_method1("asarray", (ob,))
+        .and_then(|a| a.getattr("dtype")?.getattr("kind")?.extract())
+        .map_err(cannot)?;
+    if !matches!(kind.as_str(), "f" | "i" | "u") {
+        return Err(invalid_input(format!(
+            "{name}: expected real numbers, got an array of numpy dtype kind '{kind}' (complex, boolean, string and object arrays are refused)"
+        )));
+    }
+    ob.extract::<ArrayIn<'py>>().map_err(cannot)
 }
 
 fn shape_text(shape: &[usize]) -> String {

@@ -86,8 +86,10 @@ impl Exceptions {
             "InfeasibleError",
             &[nsel_b],
             "The element change cannot be produced by the burns (it is outside the range of the \
-             control matrix B); use more burns per orbit. Attribute `residual` (float): relative \
-             distance of the change from the reachable set.",
+             control matrix B, or asks for an element the burns cannot move), or its execution \
+             left the elliptic regime. Attributes `residual` (float, or None): relative distance \
+             of the change from the reachable set; `elements` (list of str): the elements the \
+             burns cannot move.",
         )?;
         let solver = new_class(
             py,
@@ -202,7 +204,7 @@ impl From<CoreError> for PyErr {
                 Error::Infeasible { .. } | Error::Unreachable { .. } | Error::Escaped { .. } => {
                     &ex.infeasible
                 }
-                Error::Solver { .. } => &ex.solver,
+                Error::Solver { .. } | Error::SolverSetup { .. } => &ex.solver,
                 Error::ShootingNotConverged { .. } => &ex.shooting,
                 Error::NonFinite { .. }
                 | Error::OutOfDomain { .. }
@@ -220,10 +222,18 @@ impl From<CoreError> for PyErr {
             },
             message,
             |exc| match &error {
-                Error::Infeasible { residual } => exc.setattr("residual", *residual),
+                Error::Infeasible { residual } => {
+                    exc.setattr("residual", *residual)?;
+                    exc.setattr("elements", Vec::<&str>::new())
+                }
                 Error::Solver { status } => exc.setattr("status", status.as_str()),
                 Error::Unreachable { elements } => {
+                    exc.setattr("residual", None::<f64>)?;
                     exc.setattr("elements", elements.names().collect::<Vec<_>>())
+                }
+                Error::Escaped { .. } => {
+                    exc.setattr("residual", None::<f64>)?;
+                    exc.setattr("elements", Vec::<&str>::new())
                 }
                 Error::ShootingNotConverged {
                     iterations,

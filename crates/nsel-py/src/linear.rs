@@ -164,9 +164,6 @@ pub(crate) fn control_matrix<'py>(
     Ok(matrix_out(py, b.nrows(), b.ncols(), |i, j| b[(i, j)]))
 }
 
-/// Most samples `linear_map_accuracy` accepts.
-const MAX_SAMPLES: i64 = 10_000_000;
-
 /// The accuracy of the linear map of Eq (35) and of HCW (Eq 36) against exact relative motion
 /// (Sec II.D, Table 1): the result of `linear_map_accuracy`.
 #[pyclass(frozen, module = "nsel", name = "AccuracyReport")]
@@ -281,12 +278,8 @@ pub(crate) fn linear_map_accuracy(
 ) -> PyResult<PyAccuracyReport> {
     let chief = classical(&vector(chief, "chief")?).py_context("chief")?;
     let deputy = classical(&vector(deputy, "deputy")?).py_context("deputy")?;
-    if !(1..=MAX_SAMPLES).contains(&samples) {
-        return Err(invalid_input(format!(
-            "samples must be between 1 and {MAX_SAMPLES}, got {samples}"
-        )));
-    }
-    let samples = usize::try_from(samples).map_err(|_| invalid_input("samples out of range"))?;
+    let samples = usize::try_from(samples)
+        .map_err(|_| invalid_input(format!("samples must be at least 1, got {samples}")))?;
     let report = py
         .detach(|| core_accuracy(&chief, &deputy, orbits, samples, mu))
         .py()?;

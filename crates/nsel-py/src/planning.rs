@@ -16,6 +16,7 @@ use nsel_scenario::{Initial, Scenario};
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
+use pyo3::types::PyBytes;
 
 use crate::arrays::{StateArrays, int_out, matrix, matrix_out, vec_out, vector, vector_of};
 use crate::elements::classical;
@@ -45,6 +46,25 @@ pub(crate) fn count(value: &Bound<'_, PyAny>, name: &str, min: i64) -> PyResult<
         )));
     }
     Ok(usize::try_from(n).unwrap_or(usize::MAX))
+}
+
+/// What `__reduce__` returns: the class's `_from_bytes` and its argument.
+type Reduced<'py> = (Bound<'py, PyAny>, (Bound<'py, PyBytes>,));
+
+/// `(type(obj)._from_bytes, (bytes,))` for a value encoded with postcard.
+fn reduce<'py, T: serde::Serialize>(
+    obj: &Bound<'py, impl pyo3::PyClass>,
+    value: &T,
+) -> PyResult<Reduced<'py>> {
+    let bytes = postcard::to_allocvec(value)
+        .map_err(|e| invalid_input(format!("cannot encode for pickling: {e}")))?;
+    let from = obj.as_any().get_type().getattr("_from_bytes")?;
+    Ok((from, (PyBytes::new(obj.py(), &bytes),)))
+}
+
+/// A value decoded from `reduce`'s bytes.
+fn from_bytes<T: serde::de::DeserializeOwned>(data: &[u8]) -> PyResult<T> {
+    postcard::from_bytes(data).map_err(|e| invalid_input(format!("not an nsel pickle: {e}")))
 }
 
 fn state_out<'py>(py: Python<'py>, s: &CartesianState) -> StateArrays<'py> {
@@ -222,6 +242,19 @@ impl PyScenario {
     ///     The conic solver failed; ShootingError if shooting did not converge.
     fn plan(&self, py: Python<'_>) -> PyResult<PyPlan> {
         self.run(py)
+    }
+
+    /// Pickle support (also behind copy.copy and copy.deepcopy): a compact binary encoding.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Reduced<'py>> {
+        reduce(slf, &slf.get().inner)
+    }
+
+    /// The scenario of `__reduce__`'s bytes.
+    #[staticmethod]
+    fn _from_bytes(data: &[u8]) -> PyResult<Self> {
+        Ok(Self {
+            inner: from_bytes(data)?,
+        })
     }
 
     /// The scenario's name, or None.
@@ -549,6 +582,20 @@ impl PyPlan {
         PyScenario {
             inner: self.scenario.clone(),
         }
+    }
+
+    /// Pickle support (also behind copy.copy and copy.deepcopy): a compact binary encoding of
+    /// the scenario and the plan, not their JSON.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Reduced<'py>> {
+        let this = slf.get();
+        reduce(slf, &(&this.scenario, &this.plan))
+    }
+
+    /// The plan of `__reduce__`'s bytes.
+    #[staticmethod]
+    fn _from_bytes(data: &[u8]) -> PyResult<Self> {
+        let (scenario, plan) = from_bytes(data)?;
+        Ok(Self::new(scenario, plan))
     }
 
     /// The JSON report, exactly as `nsel plan SCENARIO --format json` prints it (without the

@@ -96,8 +96,9 @@ def errors() -> list[str]:
     try:
         nsel.plan([42164e3, 0.1, 0.17, 0.3, 0.2, 0.0], [42264e3, 0.11, 0.18, 0.31, 0.2], 360.0, 1)
     except nsel.InfeasibleError as e:
-        residual: float = e.residual
-        caught.append(f"{residual:.3f}")
+        residual: float | None = e.residual
+        elements: list[str] = e.elements
+        caught.append(f"{residual} {elements}")
     except nsel.ShootingError as e:
         caught.append(f"{e.iterations} {e.residual_a_m} {e.residual_max} {e.status}")
     except nsel.SolverError as e:

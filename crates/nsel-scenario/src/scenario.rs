@@ -6,13 +6,13 @@ use nsel_core::plan::examples::paper_example;
 use nsel_core::plan::{
     Plan, PlanConfig, RevolutionReport, SolverKind, Strategy, TargetElements, plan, plan_observed,
 };
-use nsel_core::{CartesianState, ClassicalElements, MU_EARTH};
+use nsel_core::{CartesianState, ClassicalElements, MU_EARTH, Num};
 
 use crate::ScenarioError;
 use crate::file::{ChangeTable, InitialTable, PlanTable, ScenarioFile, TargetTable};
 
 /// The deputy's state at the start of the plan, as given in the scenario.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum Initial {
     /// Osculating classical elements (m, rad).
     Classical(ClassicalElements),
@@ -20,8 +20,8 @@ pub enum Initial {
     Cartesian(CartesianState),
 }
 
-/// A validated scenario, in SI units.
-#[derive(Debug, Clone, PartialEq)]
+/// A validated scenario, in SI units (serialisable, for pickles and process pools).
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Scenario {
     /// Optional name.
     pub name: Option<String>,
@@ -190,7 +190,7 @@ impl Builder {
         if v.is_finite() {
             Ok(v)
         } else {
-            Err(self.value_error(key, format!("{v} is not a finite number")))
+            Err(self.value_error(key, format!("{} is not a finite number", Num(v))))
         }
     }
 
@@ -206,7 +206,7 @@ impl Builder {
         if ok(v) {
             Ok(v)
         } else {
-            Err(self.value_error(key, format!("{v} is out of range: {expected}")))
+            Err(self.value_error(key, format!("{} is out of range: {expected}", Num(v))))
         }
     }
 
@@ -273,7 +273,9 @@ impl Builder {
                 .v_km_s
                 .ok_or_else(|| self.key_error("initial.v_km_s", "missing key"))?;
             if let Some(x) = r.iter().chain(v.iter()).find(|x| !x.is_finite()) {
-                return Err(self.value_error("initial", format!("{x} is not a finite number")));
+                return Err(
+                    self.value_error("initial", format!("{} is not a finite number", Num(*x)))
+                );
             }
             let state = CartesianState {
                 r: (r.map(|x| x * 1e3)).into(),

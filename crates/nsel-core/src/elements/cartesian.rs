@@ -7,6 +7,7 @@ use crate::{Error, Result};
 
 /// Inertial Cartesian state: position `r` (m) and velocity `v` (m/s), both in the inertial frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct CartesianState {
     /// Inertial position, m.
     pub r: Vector3<f64>,

@@ -10,6 +10,7 @@ use crate::{Error, Result};
 /// * i = 0 (equatorial): `raan = 0`, so `argp` is measured from the inertial x axis;
 /// * e = 0 (circular): `argp = 0`, so `f` is the argument of latitude.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct ClassicalElements {
     /// Semi-major axis a, m (> 0).
     pub a: f64,

@@ -10,6 +10,7 @@ use crate::{Error, Result};
 ///
 /// Valid at e = 0 and i = 0. The domain is a > 0, xi^2 + eta^2 < 1 and zeta^2 + psi^2 < 1 (i < pi).
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct NonsingularElements {
     /// Semi-major axis a, m.
     pub a: f64,

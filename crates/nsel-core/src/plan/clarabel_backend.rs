@@ -13,6 +13,7 @@ use crate::{Error, Result, SolverStatus};
 
 /// Tolerances of the Clarabel solve.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct ClarabelOptions {
     /// Absolute and relative duality-gap tolerance (Clarabel's `tol_gap_abs`, `tol_gap_rel`).
     pub tol_gap: f64,
@@ -53,11 +54,23 @@ fn map_status(s: ClarabelStatus) -> SolverStatus {
     }
 }
 
+/// Largest certified relative gap, and constraint residual, with which an `AlmostSolved` answer is
+/// accepted (see [`solve_clarabel`]).
+pub const ALMOST_SOLVED_ACCEPT: f64 = 1e-8;
+
 /// Solves the impulse problem with Clarabel.
+///
+/// Clarabel ends a few ill-conditioned solves (orbits of large a with many burns) as
+/// `AlmostSolved` when its refinement is off. Such a solve is retried once with iterative
+/// refinement on, which restores full accuracy in the cases measured. A status still
+/// `AlmostSolved` after that is accepted only when nsel's own certificate, recomputed from the dual
+/// vector by [`ImpulseProblem::finish`], shows a relative gap and a constraint residual of at most
+/// [`ALMOST_SOLVED_ACCEPT`]; the solution then reports `AlmostSolved`. Anything else is an error.
 ///
 /// # Errors
 /// [`Error::Infeasible`] if de is outside the range of B; [`Error::Solver`] carrying the status for
-/// any termination other than solved.
+/// any termination other than solved (or an `AlmostSolved` whose certificate does not check out);
+/// [`Error::SolverSetup`] with Clarabel's message if it rejects the settings or the data.
 pub fn solve_clarabel(
     problem: &ImpulseProblem,
     options: &ClarabelOptions,
@@ -67,10 +80,18 @@ pub fn solve_clarabel(
         return Ok(problem.zero_solution());
     }
     let program = problem.conic_program();
-    let (x, z, status, iterations) = solve_conic(&program, options)?;
+    let mut outcome = solve_conic(&program, options)?;
+    if outcome.2 == ClarabelStatus::AlmostSolved && !options.iterative_refinement {
+        let refined = ClarabelOptions {
+            iterative_refinement: true,
+            ..*options
+        };
+        outcome = solve_conic(&program, &refined)?;
+    }
+    let (x, z, status, iterations) = outcome;
     let status = map_status(status);
     match status {
-        SolverStatus::Solved => {}
+        SolverStatus::Solved | SolverStatus::AlmostSolved => {}
         SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => {
             return Err(Error::Infeasible {
                 residual: problem.reachability_residual(),
@@ -88,7 +109,14 @@ pub fn solve_clarabel(
     for (r, &i) in program.equality_rows.iter().enumerate() {
         p[i] = -z[r];
     }
-    problem.finish(&v, &p, status, iterations)
+    let solution = problem.finish(&v, &p, status, iterations)?;
+    if status == SolverStatus::AlmostSolved
+        && !(solution.relative_gap() <= ALMOST_SOLVED_ACCEPT
+            && solution.constraint_residual <= ALMOST_SOLVED_ACCEPT)
+    {
+        return Err(Error::Solver { status });
+    }
+    Ok(solution)
 }
 
 /// Runs Clarabel on a conic program; returns (x, z, status, iterations).
@@ -120,13 +148,13 @@ fn solve_conic(
         .max_iter(options.max_iter)
         .iterative_refinement_enable(options.iterative_refinement)
         .build()
-        .map_err(|_| Error::Solver {
-            status: SolverStatus::Other,
+        .map_err(|e| Error::SolverSetup {
+            message: e.to_string(),
         })?;
     let mut solver =
-        DefaultSolver::new(&p, &program.q, &a, &program.b, &cones, settings).map_err(|_| {
-            Error::Solver {
-                status: SolverStatus::NumericalError,
+        DefaultSolver::new(&p, &program.q, &a, &program.b, &cones, settings).map_err(|e| {
+            Error::SolverSetup {
+                message: e.to_string(),
             }
         })?;
     solver.solve();

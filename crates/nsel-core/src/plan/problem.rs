@@ -79,6 +79,7 @@ pub struct ConicProgram {
 
 /// The solved impulse problem, in the caller's units (m/s for dv).
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct ImpulseSolution {
     /// Velocity change of each burn in the local (radial, in-track, cross-track) frame, m/s.
     pub dv: Vec<[f64; 3]>,

@@ -8,6 +8,7 @@ pub const ELEMENT_NAMES: [&str; 5] = ["a", "xi", "eta", "zeta", "psi"];
 /// A set of rows of B (controlled elements), as a bit mask. Displays as the element names joined
 /// by ", " (`"zeta, psi"`), or `"none"` when empty.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct RowSet(u8);
 
 impl RowSet {

@@ -11,6 +11,7 @@ use crate::plan::structured::{StructuredOptions, solve_structured};
 
 /// Which solver handles the SOCP.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum SolverKind {
     /// The structured active-set interior-point solver of [`crate::plan::structured`] (no_std; the
     /// default). It agrees with Clarabel to 1e-8 relative in cost and certifies a gap <= 1e-10.
@@ -60,6 +61,7 @@ impl core::str::FromStr for SolverKind {
 
 /// The back end and its tolerances.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct SolverOptions {
     /// Which solver.
     pub kind: SolverKind,

@@ -103,6 +103,7 @@ const ACTIVE_WEIGHT: f64 = 1e-6;
 /// Tolerances and iteration caps of [`solve_structured`] (the defaults certify a relative gap of
 /// a few 1e-12).
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct StructuredOptions {
     /// Relative duality gap to which the restricted SOCP over all burns' grid is solved; also the
     /// tolerance on the dual violations `||B_j^T p|| - 1` of the final scan. The certified relative

@@ -7,19 +7,14 @@ use crate::elements::validate_shape;
 use crate::math::require_finite;
 use crate::{ClassicalElements, Error, NonsingularElements, Result};
 
-/// Target orbit of a correction, as the five controlled nonsingular elements.
+/// Target orbit of a correction, as the five controlled nonsingular elements. Built only through
+/// its validating constructors, so a target is always a valid orbit (a > 0, e < 1, i < 180 deg).
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(try_from = "NonsingularElements"))]
 pub struct TargetElements {
-    /// Semi-major axis, m.
-    pub a: f64,
-    /// xi = e sin(argp + raan).
-    pub xi: f64,
-    /// eta = e cos(argp + raan).
-    pub eta: f64,
-    /// zeta = sin(i/2) sin(raan).
-    pub zeta: f64,
-    /// psi = sin(i/2) cos(raan).
-    pub psi: f64,
+    /// The elements, lambda = 0 (not controlled).
+    elements: NonsingularElements,
 }
 
 impl TargetElements {
@@ -54,29 +49,24 @@ impl TargetElements {
 
     fn from_nonsingular_unchecked(n: &NonsingularElements) -> Self {
         Self {
-            a: n.a,
-            xi: n.xi,
-            eta: n.eta,
-            zeta: n.zeta,
-            psi: n.psi,
+            elements: n.with_lambda(0.0),
         }
+    }
+
+    /// Semi-major axis, m.
+    pub fn a(&self) -> f64 {
+        self.elements.a
     }
 
     /// The target as nonsingular elements with lambda = 0.
     pub fn elements(&self) -> NonsingularElements {
-        NonsingularElements {
-            a: self.a,
-            xi: self.xi,
-            eta: self.eta,
-            zeta: self.zeta,
-            psi: self.psi,
-            lambda: 0.0,
-        }
+        self.elements
     }
 
     /// The target as (a, xi, eta, zeta, psi).
     pub fn to_vector(&self) -> Vector5<f64> {
-        Vector5::new(self.a, self.xi, self.eta, self.zeta, self.psi)
+        let n = &self.elements;
+        Vector5::new(n.a, n.xi, n.eta, n.zeta, n.psi)
     }
 
     /// The remaining error `target - current` over (a, xi, eta, zeta, psi).
@@ -94,10 +84,9 @@ impl TargetElements {
     /// The target's classical (a, e, i, raan, argp), with the conventions of [`ClassicalElements`].
     ///
     /// # Errors
-    /// Never for a target built by the constructors; a hand-built invalid one is rejected.
+    /// Never in practice: a target is a valid orbit by construction.
     pub fn to_classical(&self) -> Result<ClassicalElements> {
-        let n = NonsingularElements::new(self.a, self.xi, self.eta, self.zeta, self.psi, 0.0)?;
-        ClassicalElements::from_nonsingular(&n)
+        ClassicalElements::from_nonsingular(&self.elements)
     }
 
     /// A target that is the classical change (da [m], de, di, draan, dargp [rad]) from `initial`.
@@ -121,5 +110,13 @@ impl TargetElements {
             initial.raan + change[3],
             initial.argp + change[4],
         )
+    }
+}
+
+impl TryFrom<NonsingularElements> for TargetElements {
+    type Error = Error;
+    /// The target of nonsingular elements (lambda is ignored), validated.
+    fn try_from(n: NonsingularElements) -> Result<Self> {
+        Self::from_nonsingular(n.a, n.xi, n.eta, n.zeta, n.psi)
     }
 }

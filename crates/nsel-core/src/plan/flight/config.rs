@@ -21,6 +21,7 @@ pub const EARTH_RADIUS: f64 = 6_378_137.0;
 
 /// How each correction orbit chooses its commanded element change.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Strategy {
     /// The paper's method: command `target - current` once per orbit (Examples 2 and 3).
     #[default]
@@ -64,6 +65,7 @@ impl FromStr for Strategy {
 
 /// Stopping rule of the shooting iteration.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct ShootingOptions {
     /// Iteration cap per orbit, 1 to [`MAX_SHOOTING_ITERATIONS`].
     pub max_iterations: usize,
@@ -88,6 +90,7 @@ impl Default for ShootingOptions {
 /// plan that ends outside them is reported as not converged. A change smaller than them in an
 /// element the burns cannot move is dropped rather than declared infeasible.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct TargetTolerance {
     /// |a_achieved - a_target|, m. Default 1 m.
     pub a: f64,
@@ -124,6 +127,7 @@ impl TargetTolerance {
 
 /// Settings of a plan.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct PlanConfig {
     /// True-longitude increment between burns, rad (Eq 95); must divide 2 pi.
     pub burn_spacing: f64,

@@ -127,6 +127,7 @@ fn correction_orbit(
     let mut problem = ImpulseProblem::with_tolerance(&b, &commanded, &negligible)?;
     let mut iterations = 0;
     let mut warm_start = None;
+    let mut best_error = f64::INFINITY;
     loop {
         iterations += 1;
         // Each shooting iteration re-solves the same B with a nearby de: warm-start from its dual.
@@ -158,6 +159,10 @@ fn correction_orbit(
             *here = end;
             return Ok(report);
         }
+        // The error in units of the tolerances; an iteration that does not halve the best error so
+        // far has stalled (at round-off, or on a change too large), rather than being slow.
+        let error = (residual[0].abs() / shooting.tol_a)
+            .max(residual.rows(1, 4).amax() / shooting.tol_elements);
         if iterations >= shooting.max_iterations {
             return Err(Error::ShootingNotConverged {
                 iterations,
@@ -165,8 +170,10 @@ fn correction_orbit(
                 residual_max: residual.rows(1, 4).amax(),
                 tol_a_m: shooting.tol_a,
                 tol_elements: shooting.tol_elements,
+                stalled: error > 0.5 * best_error,
             });
         }
+        best_error = best_error.min(error);
         commanded += residual;
         problem.update_de(&commanded, &negligible)?;
     }

@@ -16,6 +16,7 @@ pub const MAX_HISTORY_SAMPLES: usize = 10_000_000;
 
 /// Solver outcome of one correction orbit.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct RevolutionReport {
     /// Revolution number, from 0.
     pub revolution: usize,
@@ -48,6 +49,7 @@ impl RevolutionReport {
 
 /// One executed burn.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Burn {
     /// Revolution number, from 0.
     pub revolution: usize,
@@ -148,6 +150,7 @@ impl ElementErrors {
 
 /// A planned and executed maneuver sequence.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Plan {
     /// One report per correction orbit.
     pub revolutions: Vec<RevolutionReport>,
