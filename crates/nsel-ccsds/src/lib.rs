@@ -8,8 +8,10 @@
 #![warn(missing_docs)]
 
 mod error;
+pub mod frames;
 mod leap_seconds;
 pub mod time;
 
 pub use error::{Error, Problem, Result};
+pub use frames::{Frame, frame_bias, rtn_basis, rtn_to_inertial};
 pub use time::{Epoch, TimeSystem};
