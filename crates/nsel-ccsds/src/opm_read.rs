@@ -89,7 +89,8 @@ pub(crate) fn build_opm(items: &[Item], rep: Reporter<'_>, last_line: usize) -> 
             }
             continue;
         }
-        in_header &= HEADER.contains(&key);
+        // Header comments come right after CCSDS_OPM_VERS (Table 3-1); later ones open a block.
+        in_header &= key == "CCSDS_OPM_VERS";
         if let Some(name) = key.strip_prefix("USER_DEFINED_") {
             user_defined.push((name.to_string(), item.value.clone()));
         } else if key == "MAN_EPOCH_IGNITION" {

@@ -61,7 +61,11 @@ pub(crate) fn opm_items(text: &str, rep: Reporter<'_>) -> Result<(Vec<Item>, usi
             let line = lines.line(reader.error_position());
             rep.error(line, "xml", syntax(e.to_string()))
         })?;
-        let line = lines.line(position);
+        // The event starts after the white space that trimming dropped.
+        let skipped = text
+            .get(usize::try_from(position).unwrap_or(usize::MAX)..)
+            .map_or(0, |rest| rest.len() - rest.trim_start().len());
+        let line = lines.line(position + skipped as u64);
         let key_of = |open: Option<&Open>| open.map_or("xml".to_string(), |o| o.key.clone());
         match event {
             Event::Start(ref start) | Event::Empty(ref start) if stack.is_empty() => {
