@@ -56,7 +56,7 @@ fn keplerian_covariance_and_user_defined_are_accepted() {
     assert_eq!(opm.metadata.time_system, TimeSystem::Tai);
     // 00:00:37 TAI is midnight UTC in 2027.
     assert_eq!(opm.epoch, utc("2027-01-01T00:00:00"));
-    assert_eq!(opm.gm_m3_s2, Some(398_600.4415e9));
+    assert_eq!(opm.gm_m3_s2, Some(3.986_004_415e14));
     assert_eq!(opm.r_m[1], -40_218_575.1);
     let sc = opm.spacecraft.unwrap();
     assert_eq!((sc.drag_area_m2, sc.drag_coeff), (Some(10.0), Some(2.3)));
@@ -97,7 +97,7 @@ fn xml_opm_is_read_like_kvn() {
         (xml.epoch, xml.r_m, xml.v_m_s),
         (kvn.epoch, kvn.r_m, kvn.v_m_s)
     );
-    assert_eq!(xml.gm_m3_s2, Some(398_600.4418e9));
+    assert_eq!(xml.gm_m3_s2, Some(3.986_004_418e14));
     assert_eq!(xml.maneuvers.len(), 1);
     assert_eq!(xml.maneuvers[0].delta_mass_kg, Some(-0.1));
     assert_eq!(xml.maneuvers[0].dv_m_s, kvn.maneuvers[0].dv_m_s);

@@ -18,8 +18,8 @@ fn geo_opm() -> OpmOut {
         creation_date: utc("2016-12-01T00:00:00"),
         comments: vec!["3 burns below 1e-6 m/s left out (sum 1.2e-6 m/s)".to_string()],
         epoch: t0,
-        r_m: [42_164_136.987_654_3, -1234.567_890_123, 0.001_234_567_8],
-        v_m_s: [0.089_012_345_678, 3074.659_876_543_21, -1.234e-7],
+        r_m: [42_164_136.987_654_3, -1_234.567_890_123, 0.001_234_567_8],
+        v_m_s: [0.089_012_345_678, 3_074.659_876_543_21, -1.234e-7],
         mass_kg: Some(2000.0),
         srp_area_m2: Some(20.0),
         srp_coeff: Some(1.3),
@@ -196,7 +196,11 @@ fn states(t0: Epoch, first: usize, n: usize, dv: f64) -> Vec<OemState> {
             let (s, c) = angle.sin_cos();
             OemState {
                 epoch: t0.add_seconds(t),
-                r_m: [42_164_137.123_456 * c, 42_164_137.123_456 * s, 1234.567_891],
+                r_m: [
+                    42_164_137.123_456 * c,
+                    42_164_137.123_456 * s,
+                    1_234.567_891,
+                ],
                 v_m_s: [-3074.66 * s, 3074.66 * c + dv, 1e-7],
                 a_m_s2: None,
             }
