@@ -20,12 +20,14 @@ pub enum Frame {
 impl Frame {
     /// Reads a CCSDS `REF_FRAME` value (SANA orbit-centre reference frames).
     ///
+    /// `J2000`, which some tools write for EME2000 (Orekit reads it so), is read as EME2000.
+    ///
     /// # Errors
-    /// [`Error::UnsupportedFrame`] naming the frame for anything but `EME2000`, `GCRF`, `ICRF`
-    /// (ITRF*, TOD, MOD, TEME, ... need Earth orientation, which nsel does not model yet).
+    /// [`Error::UnsupportedFrame`] naming the frame for anything but `EME2000`, `J2000`, `GCRF`,
+    /// `ICRF` (ITRF*, TOD, MOD, TEME, ... need Earth orientation, which nsel does not model yet).
     pub fn from_ccsds_name(name: &str) -> Result<Self> {
         match name {
-            "EME2000" => Ok(Self::Eme2000),
+            "EME2000" | "J2000" => Ok(Self::Eme2000),
             "GCRF" => Ok(Self::Gcrf),
             "ICRF" => Ok(Self::Icrf),
             _ => Err(Error::UnsupportedFrame {
@@ -219,6 +221,7 @@ mod tests {
     fn frames_by_name() {
         assert_eq!(Frame::from_ccsds_name("GCRF").unwrap(), Frame::Gcrf);
         assert_eq!(Frame::from_ccsds_name("ICRF").unwrap().ccsds_name(), "ICRF");
+        assert_eq!(Frame::from_ccsds_name("J2000").unwrap(), Frame::Eme2000);
         for name in ["ITRF2000", "ITRF-93", "TOD", "TEME", "MOD", "eme2000"] {
             let err = Frame::from_ccsds_name(name).unwrap_err();
             assert_eq!(

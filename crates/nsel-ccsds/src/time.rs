@@ -80,7 +80,7 @@ impl TimeSystem {
 }
 
 /// An instant, held in TAI. Differences and sums are in SI seconds.
-#[derive(Debug, Clone, Copy, PartialEq, PartialOrd)]
+#[derive(Clone, Copy, PartialEq, PartialOrd)]
 pub struct Epoch {
     tai: hifitime::Epoch,
 }
@@ -332,6 +332,13 @@ impl fmt::Display for Epoch {
     }
 }
 
+impl fmt::Debug for Epoch {
+    /// `Epoch(2027-01-01T00:00:37.000000000 TAI)`.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "Epoch({} TAI)", self.format(TimeSystem::Tai, 9))
+    }
+}
+
 impl FromStr for Epoch {
     type Err = Error;
 
@@ -462,5 +469,6 @@ mod tests {
         assert_eq!(e.to_string().parse::<Epoch>().unwrap(), e);
         assert_eq!(utc("2027-01-01T00:00:00Z"), utc("2027-01-01T00:00:00"));
         assert_eq!(Epoch::from_hifitime(e.to_hifitime()), e);
+        assert_eq!(format!("{e:?}"), "Epoch(2027-01-01T00:00:37.123456789 TAI)");
     }
 }

@@ -104,3 +104,17 @@ fn oem_rejections_name_line_and_keyword() {
     let (line, keyword, _) = rejected("CCSDS_OPM_VERS = 3.0\n");
     assert_eq!((line, keyword.as_str()), (1, "CCSDS_OEM_VERS"));
 }
+
+#[test]
+fn repeated_epochs_are_read_and_decreasing_ones_rejected() {
+    let base = example();
+    let line_24 = "2027-001T00:20:00 42034.9 3684.6 0.0 -0.26864 3.06521 0.0";
+    let repeated = base.replacen(line_24, &format!("{line_24}\n{line_24}"), 1);
+    assert_eq!(
+        parse_oem(&repeated, None).unwrap().segments[0].states.len(),
+        4
+    );
+    let swapped = base.replacen("2027-01-01T00:10:00.000", "2027-01-01T00:20:00.000", 1);
+    let (line, keyword, _) = rejected(&swapped);
+    assert_eq!((line, keyword.as_str()), (24, "ephemeris data line"));
+}

@@ -182,12 +182,12 @@ fn segment(
             Line::Bare { line, text } => {
                 let state = data_line(*line, text, system, rep)?;
                 let outside = state.epoch < metadata.start_time || state.epoch > metadata.stop_time;
-                let out_of_order = states.last().is_some_and(|s| state.epoch <= s.epoch);
+                let out_of_order = states.last().is_some_and(|s| state.epoch < s.epoch);
                 if outside || out_of_order {
                     let reason = if outside {
                         "epoch outside START_TIME .. STOP_TIME"
                     } else {
-                        "epochs must increase"
+                        "epochs must not decrease"
                     };
                     return Err(rep.error(*line, DATA_LINE, syntax(reason)));
                 }
