@@ -114,7 +114,7 @@ fn repeated_epochs_are_read_and_decreasing_ones_rejected() {
         parse_oem(&repeated, None).unwrap().segments[0].states.len(),
         4
     );
-    let swapped = base.replacen("2027-01-01T00:10:00.000", "2027-01-01T00:20:00.000", 1);
+    let swapped = base.replacen("2027-01-01T00:00:00.000", "2027-01-01T00:15:00.000", 1);
     let (line, keyword, _) = rejected(&swapped);
-    assert_eq!((line, keyword.as_str()), (24, "ephemeris data line"));
+    assert_eq!((line, keyword.as_str()), (23, "ephemeris data line"));
 }
