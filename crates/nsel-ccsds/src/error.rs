@@ -86,6 +86,12 @@ pub enum Error {
         /// Why it is rejected.
         reason: String,
     },
+    /// A duration that is not a finite number of seconds.
+    #[error("a duration of {seconds} s is not finite")]
+    Duration {
+        /// The duration given.
+        seconds: f64,
+    },
     /// A reference frame other than EME2000, GCRF or ICRF.
     #[error("unsupported reference frame `{frame}` (nsel accepts EME2000, GCRF, ICRF)")]
     UnsupportedFrame {

@@ -21,7 +21,7 @@
 //!     mass_kg: Some(2000.0),
 //!     srp_area_m2: None,
 //!     srp_coeff: None,
-//!     maneuvers: vec![BurnOut { epoch: t0.add_seconds(3600.0), delta_mass_kg: -0.1, dv_rtn_m_s: [0.0, 0.5, 0.0] }],
+//!     maneuvers: vec![BurnOut { epoch: t0.add_seconds(3600.0)?, delta_mass_kg: -0.1, dv_rtn_m_s: [0.0, 0.5, 0.0] }],
 //! };
 //! let text = write_opm(&out)?;
 //! let back = parse_opm(&text, None)?;
@@ -36,6 +36,7 @@ pub mod frames;
 mod items;
 mod kvn;
 mod leap_seconds;
+mod mass;
 mod oem;
 mod opm;
 mod opm_read;
@@ -47,6 +48,7 @@ pub use error::{Error, Problem, Result};
 pub use frames::{Frame, frame_bias, rtn_basis, rtn_to_inertial};
 pub use kvn::oem_write::write_oem;
 pub use kvn::opm_write::{BurnOut, OpmOut, write_opm};
+pub use mass::{STANDARD_GRAVITY_M_S2, burn_delta_mass_kg};
 pub use oem::{
     Interpolation, InterpolationMethod, Oem, OemMetadata, OemOut, OemSegment, OemSegmentOut,
     OemState,

@@ -189,13 +189,20 @@ impl Epoch {
         self.tai
     }
 
-    /// The epoch `dt_s` SI seconds later (earlier when negative).
+    /// The epoch `dt_s` SI seconds later (earlier when negative), counted in TAI so that leap
+    /// seconds are elapsed time. Beyond hifitime's range (about +-32768 centuries) it saturates.
     ///
     /// Units: `dt_s` in s (rounded to the nanosecond).
-    pub fn add_seconds(self, dt_s: f64) -> Self {
-        Self {
-            tai: self.tai + dt_s * Unit::Second,
+    ///
+    /// # Errors
+    /// [`Error::Duration`] when `dt_s` is not finite.
+    pub fn add_seconds(self, dt_s: f64) -> Result<Self> {
+        if !dt_s.is_finite() {
+            return Err(Error::Duration { seconds: dt_s });
         }
+        Ok(Self {
+            tai: self.tai + dt_s * Unit::Second,
+        })
     }
 
     /// The SI seconds elapsed from `earlier` to `self` (negative if `earlier` is later).
@@ -414,13 +421,13 @@ mod tests {
         let a = utc("2016-12-31T23:59:59");
         let b = utc("2017-01-01T00:00:00");
         assert_eq!(b.seconds_since(a), 2.0);
-        assert_eq!(a.add_seconds(2.0), b);
+        assert_eq!(a.add_seconds(2.0).unwrap(), b);
         assert_eq!(
-            a.add_seconds(2.0).format_utc(),
+            a.add_seconds(2.0).unwrap().format_utc(),
             "2017-01-01T00:00:00.000000000"
         );
         assert_eq!(
-            a.add_seconds(1.0).format(TimeSystem::Utc, 3),
+            a.add_seconds(1.0).unwrap().format(TimeSystem::Utc, 3),
             "2016-12-31T23:59:60.000"
         );
     }
@@ -435,7 +442,7 @@ mod tests {
         assert_eq!(inside.seconds_since(before), 1.5);
         assert_eq!(inside.format(TimeSystem::Utc, 3), "2016-12-31T23:59:60.500");
         assert_eq!(
-            before.add_seconds(0.5).format(TimeSystem::Utc, 3),
+            before.add_seconds(0.5).unwrap().format(TimeSystem::Utc, 3),
             "2016-12-31T23:59:59.500"
         );
         assert_eq!(inside.format(TimeSystem::Tai, 1), "2017-01-01T00:00:36.5");
@@ -454,6 +461,21 @@ mod tests {
             assert!(matches!(err, Error::Epoch { .. }), "{text}");
         }
         assert!(Epoch::parse_in("2016-12-31T23:59:60", TimeSystem::Tai).is_err());
+    }
+
+    #[test]
+    fn extreme_durations_do_not_panic() {
+        let e = utc("2027-01-01T00:00:00");
+        for dt in [f64::NAN, f64::INFINITY, -f64::INFINITY] {
+            assert!(matches!(e.add_seconds(dt), Err(Error::Duration { .. })));
+        }
+        for dt in [1e300, -1e300, 1e12] {
+            let later = e.add_seconds(dt).unwrap();
+            let _ = later.format_utc();
+            let _ = later.format(TimeSystem::Tdb, 3);
+            let _ = later.seconds_since(e);
+        }
+        assert_eq!(e.add_seconds(1e-9).unwrap().seconds_since(e), 1e-9);
     }
 
     #[test]

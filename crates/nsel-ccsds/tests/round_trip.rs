@@ -25,12 +25,12 @@ fn geo_opm() -> OpmOut {
         srp_coeff: Some(1.3),
         maneuvers: vec![
             BurnOut {
-                epoch: t0.add_seconds(3599.5),
+                epoch: t0.add_seconds(3599.5).unwrap(),
                 delta_mass_kg: -0.123_456_789,
                 dv_rtn_m_s: [1.0e-6, 1.234_567_890_123, -0.000_345],
             },
             BurnOut {
-                epoch: t0.add_seconds(3601.0),
+                epoch: t0.add_seconds(3601.0).unwrap(),
                 delta_mass_kg: -0.05,
                 dv_rtn_m_s: [0.0, -0.5, 0.25],
             },
@@ -195,7 +195,7 @@ fn states(t0: Epoch, first: usize, n: usize, dv: f64) -> Vec<OemState> {
             let angle = 7.292_115e-5 * t;
             let (s, c) = angle.sin_cos();
             OemState {
-                epoch: t0.add_seconds(t),
+                epoch: t0.add_seconds(t).unwrap(),
                 r_m: [
                     42_164_137.123_456 * c,
                     42_164_137.123_456 * s,

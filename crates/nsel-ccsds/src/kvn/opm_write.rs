@@ -10,7 +10,7 @@ use crate::time::Epoch;
 pub struct BurnOut {
     /// `MAN_EPOCH_IGNITION` (written in UTC).
     pub epoch: Epoch,
-    /// `MAN_DELTA_MASS` (kg): negative, from the rocket equation.
+    /// `MAN_DELTA_MASS` (kg): negative, from the rocket equation ([`crate::burn_delta_mass_kg`]).
     pub delta_mass_kg: f64,
     /// `MAN_DV_1..3` (m/s, written in km/s) in the RTN frame of the pre-burn state
     /// ([`crate::rtn_basis`]).
