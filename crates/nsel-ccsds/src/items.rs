@@ -108,7 +108,7 @@ impl Reporter<'_> {
         })
     }
 
-    /// The value as a non-empty text.
+    /// The value as a non-empty text; a trailing `[...]` the KVN lexer took for a unit is put back.
     pub fn text(&self, item: &Item) -> Result<String, Error> {
         if item.value.is_empty() {
             return Err(self.at(
@@ -119,7 +119,10 @@ impl Reporter<'_> {
                 },
             ));
         }
-        Ok(item.value.clone())
+        Ok(match &item.unit {
+            Some(unit) => format!("{} [{unit}]", item.value),
+            None => item.value.clone(),
+        })
     }
 }
 

@@ -76,10 +76,14 @@ pub(crate) fn build_opm(items: &[Item], rep: Reporter<'_>, last_line: usize) -> 
     let mut header_comments = Vec::new();
     let mut comments = Vec::new();
     let mut in_header = true;
-    for (index, item) in items.iter().enumerate() {
+    let mut first_keyword = true;
+    for item in items {
         let key = item.key.as_str();
-        if index == 0 && key != "CCSDS_OPM_VERS" && key != "COMMENT" {
-            return Err(rep.error(item.line, "CCSDS_OPM_VERS", Problem::Missing));
+        if first_keyword && key != "COMMENT" {
+            if key != "CCSDS_OPM_VERS" {
+                return Err(rep.error(item.line, "CCSDS_OPM_VERS", Problem::Missing));
+            }
+            first_keyword = false;
         }
         if key == "COMMENT" {
             if in_header {
@@ -311,7 +315,19 @@ fn maneuver(block: &Block<'_>, rep: Reporter<'_>, system: TimeSystem) -> Result<
     let frame_item = required("MAN_REF_FRAME")?;
     let frame = match frame_item.value.as_str() {
         "RTN" | "RSW" | "RIC" => ManeuverFrame::Rtn,
-        _ => ManeuverFrame::Inertial(rep.frame(frame_item)?),
+        other => match crate::frames::Frame::from_ccsds_name(other) {
+            Ok(inertial) => ManeuverFrame::Inertial(inertial),
+            Err(_) => {
+                return Err(rep.at(
+                    frame_item,
+                    Problem::BadValue {
+                        text: other.to_string(),
+                        reason: "nsel reads maneuvers in RTN (RSW, RIC), EME2000, GCRF or ICRF"
+                            .to_string(),
+                    },
+                ));
+            }
+        },
     };
     let mut dv_m_s = [0.0; 3];
     for (dv, key) in dv_m_s.iter_mut().zip(["MAN_DV_1", "MAN_DV_2", "MAN_DV_3"]) {

@@ -241,6 +241,25 @@ fn other_rejections_name_line_and_keyword() {
         matches!(err, Error::Message { line: 1, ref keyword, .. } if keyword == "CCSDS_OPM_VERS"),
         "{err}"
     );
+    let commented = format!("COMMENT first\nX = 1\n{base}");
+    let err = parse_opm(&commented, None).unwrap_err();
+    assert!(
+        matches!(err, Error::Message { line: 2, ref keyword, .. } if keyword == "CCSDS_OPM_VERS"),
+        "{err}"
+    );
+    let tnw = base.replacen("MAN_REF_FRAME = RTN", "MAN_REF_FRAME = TNW", 1);
+    let err = parse_opm(&tnw, None).unwrap_err().to_string();
+    assert!(
+        err.contains("line 29: MAN_REF_FRAME: unsupported value `TNW`"),
+        "{err}"
+    );
+}
+
+#[test]
+fn text_values_keep_brackets() {
+    let base = std::fs::read_to_string(data("geo_maneuvers_no_delta_mass.opm")).unwrap();
+    let named = parse_opm(&base.replacen("= GEOSAT-1", "= GEOSAT [1]", 1), None).unwrap();
+    assert_eq!(named.metadata.object_name, "GEOSAT [1]");
 }
 
 #[test]
