@@ -53,7 +53,7 @@ pub fn utf8_text<'a>(bytes: &'a [u8], source_name: Option<&str>) -> Result<&'a s
             .count();
         Reporter { source_name }.error(
             line,
-            "",
+            "encoding",
             Problem::Syntax {
                 reason: "the text is not UTF-8".to_string(),
             },
