@@ -64,7 +64,8 @@ const IDENTITY: [[f64; 3]; 3] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.
 /// Milliarcseconds to radians.
 const MAS: f64 = core::f64::consts::PI / (180.0 * 3600.0 * 1000.0);
 
-/// Frame-bias offsets of IERS Conventions (2010), IERS Technical Note 36, section 5.5.6 (Eq 5.21):
+/// Frame-bias offsets of IERS Conventions (2010), IERS Technical Note 36, chapter 5 (Eq 5.21, the
+/// values SOFA/ERFA use):
 /// the ICRS right ascension of the J2000 mean equinox `dα0` and the celestial pole offsets `ξ0`,
 /// `η0` at J2000.0.
 pub const FRAME_BIAS_DALPHA0_MAS: f64 = -14.6;
@@ -73,9 +74,11 @@ pub const FRAME_BIAS_XI0_MAS: f64 = -16.6170;
 /// `η0` of IERS Conventions (2010) Eq 5.21, in mas.
 pub const FRAME_BIAS_ETA0_MAS: f64 = -6.8192;
 
-/// The frame-bias matrix B: `x_EME2000 = B x_GCRS` (IERS Conventions 2010, Eq 5.22,
-/// `B = R1(-η0) R2(ξ0) R3(dα0)`; Eq 5.24 is its second-order expansion). It is constant: a rotation
-/// of about 23 mas (1.1e-7 rad, 4.7 m at the GEO radius).
+/// The frame-bias matrix B: `x_EME2000 = B x_GCRS` (IERS Conventions 2010, Eqs 5.22-5.24:
+/// `B = R1(-η0) R2(ξ0) R3(dα0)`, whose second-order expansion the test checks). It is constant: a
+/// rotation of about 23 mas (1.1e-7 rad, 4.7 m at the GEO radius). The test
+/// `frame_bias_matches_the_second_order_form_of_eq_5_24` holds it to the matrix SOFA's `iau_BI00`
+/// and NOVAS's `frame_tie` build.
 pub fn frame_bias() -> [[f64; 3]; 3] {
     let da = FRAME_BIAS_DALPHA0_MAS * MAS;
     let xi = FRAME_BIAS_XI0_MAS * MAS;
