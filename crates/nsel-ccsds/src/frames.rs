@@ -77,8 +77,8 @@ pub const FRAME_BIAS_ETA0_MAS: f64 = -6.8192;
 /// The frame-bias matrix B: `x_EME2000 = B x_GCRS` (IERS Conventions 2010, Eqs 5.22-5.24:
 /// `B = R1(-η0) R2(ξ0) R3(dα0)`, whose second-order expansion the test checks). It is constant: a
 /// rotation of about 23 mas (1.1e-7 rad, 4.7 m at the GEO radius). The test
-/// `frame_bias_matches_the_second_order_form_of_eq_5_24` holds it to the first- and second-order terms of the matrix SOFA's `iauBp00`
-/// and NOVAS's `frame_tie` build.
+/// `frame_bias_matches_the_second_order_form_of_eq_5_24` holds it to the second-order matrix
+/// (as SOFA's `iauBp00` and NOVAS's `frame_tie` build it).
 pub fn frame_bias() -> [[f64; 3]; 3] {
     let da = FRAME_BIAS_DALPHA0_MAS * MAS;
     let xi = FRAME_BIAS_XI0_MAS * MAS;
