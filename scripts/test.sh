@@ -16,6 +16,9 @@ cargo clippy --workspace --all-targets -- -D warnings
 echo "== no_std build of nsel-core"
 cargo check -p nsel-core --no-default-features --features libm
 
+echo "== cargo doc -D warnings (the docs are the API of the crates)"
+RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --workspace --quiet
+
 echo "== cargo test"
 cargo test --workspace
 

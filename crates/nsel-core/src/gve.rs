@@ -14,7 +14,7 @@ use crate::{Error, Result};
 
 /// The 6x3 matrix G(e) of Eqs (56)-(61): `de/dt = G a_d + (0, 0, 0, 0, 0, h/r^2)`, with the
 /// disturbing acceleration `a_d = (a_r, a_i, a_c)` in the local radial / in-track / cross-track
-/// frame (m/s^2). Rows: (a [m], xi, eta, zeta, psi, lambda [rad]) per m/s^2, times s.
+/// frame (m/s^2). Rows: (a \[m\], xi, eta, zeta, psi, lambda \[rad\]) per m/s^2, times s.
 ///
 /// # Errors
 /// Invalid elements or `mu`.
@@ -82,7 +82,7 @@ pub fn longitude_rate(n: &NonsingularElements, mu: f64) -> Result<f64> {
 }
 
 /// First-order element change of an impulse `dv` (m/s, local frame) applied at `n` (Eqs 62-67):
-/// `de = G(e) dv` with (da [m], dxi, deta, dzeta, dpsi, dlambda [rad]).
+/// `de = G(e) dv` with (da \[m\], dxi, deta, dzeta, dpsi, dlambda \[rad\]).
 ///
 /// # Errors
 /// Invalid elements, `mu` or non-finite `dv`.

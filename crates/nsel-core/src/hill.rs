@@ -29,8 +29,8 @@ pub fn element_difference(
     )
 }
 
-/// The 6x6 matrix A(e_c) of Eq (35): Hill state (m, m/s) = A * (da [m], dxi, deta, dzeta, dpsi,
-/// dlambda [rad]).
+/// The 6x6 matrix A(e_c) of Eq (35): Hill state (m, m/s) = A * (da \[m\], dxi, deta, dzeta, dpsi,
+/// dlambda \[rad\]).
 ///
 /// # Errors
 /// Invalid chief elements or `mu`.

@@ -84,9 +84,9 @@ fn state_out<'py>(py: Python<'py>, s: &CartesianState) -> StateArrays<'py> {
 /// Parameters
 /// ----------
 /// initial : array_like, (6,)
-///     Initial osculating classical elements (a [m], e, i [rad], raan [rad], argp [rad], f [rad]).
+///     Initial osculating classical elements (a \[m\], e, i \[rad\], raan \[rad\], argp \[rad\], f \[rad\]).
 /// target : array_like, (5,) or (6,)
-///     Target classical elements (a [m], e, i [rad], raan [rad], argp [rad]); a sixth entry (f) is
+///     Target classical elements (a \[m\], e, i \[rad\], raan \[rad\], argp \[rad\]); a sixth entry (f) is
 ///     ignored, since lambda is not controlled.
 /// burn_spacing_deg : float
 ///     True-longitude step between burns, deg; must divide 360.
@@ -300,13 +300,13 @@ impl PyScenario {
         self.inner.config.solver.kind.as_str()
     }
 
-    /// The initial inertial state (r [m], v [m/s]), each (3,).
+    /// The initial inertial state (r \[m\], v \[m/s\]), each (3,).
     #[getter]
     fn initial_state<'py>(&self, py: Python<'py>) -> PyResult<StateArrays<'py>> {
         Ok(state_out(py, &self.inner.initial_state().py()?))
     }
 
-    /// The controlled target elements (a [m], xi, eta, zeta, psi), (5,).
+    /// The controlled target elements (a \[m\], xi, eta, zeta, psi), (5,).
     #[getter]
     fn target<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         vec_out(py, self.inner.target.to_vector().iter().copied().collect())
@@ -439,7 +439,7 @@ impl PyPlan {
         )
     }
 
-    /// Error left at the end of each orbit, target - achieved, over (a [m], xi, eta, zeta, psi),
+    /// Error left at the end of each orbit, target - achieved, over (a \[m\], xi, eta, zeta, psi),
     /// (R, 5).
     #[getter]
     fn residuals<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
@@ -512,7 +512,7 @@ impl PyPlan {
         self.to_dict(py)?.get_item("final_error_nonsingular")
     }
 
-    /// The inertial state after the last burn (r [m], v [m/s]), each (3,).
+    /// The inertial state after the last burn (r \[m\], v \[m/s\]), each (3,).
     #[getter]
     fn final_state<'py>(&self, py: Python<'py>) -> StateArrays<'py> {
         state_out(py, &self.plan.final_state)
@@ -538,7 +538,7 @@ impl PyPlan {
         Ok(vec_out(py, self.history(py)?.iter().map(|h| h.t).collect()))
     }
 
-    /// Osculating classical elements along the trajectory (a [m], e, i, raan, argp, f [rad]),
+    /// Osculating classical elements along the trajectory (a \[m\], e, i, raan, argp, f \[rad\]),
     /// (n, 6).
     #[getter]
     fn history_classical<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
@@ -549,8 +549,8 @@ impl PyPlan {
         }))
     }
 
-    /// Osculating nonsingular elements along the trajectory (a [m], xi, eta, zeta, psi,
-    /// lambda [rad]), (n, 6).
+    /// Osculating nonsingular elements along the trajectory (a \[m\], xi, eta, zeta, psi,
+    /// lambda \[rad\]), (n, 6).
     #[getter]
     fn history_nonsingular<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let h = self.history(py)?;
@@ -559,8 +559,8 @@ impl PyPlan {
         }))
     }
 
-    /// Classical element errors along the trajectory, achieved - target (a [m], e, i, raan,
-    /// argp [rad]; angles wrapped to (-pi, pi], undefined ones 0), (n, 5): the data of the
+    /// Classical element errors along the trajectory, achieved - target (a \[m\], e, i, raan,
+    /// argp \[rad\]; angles wrapped to (-pi, pi], undefined ones 0), (n, 5): the data of the
     /// command line's errors figure.
     #[getter]
     fn history_error<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
@@ -610,9 +610,9 @@ impl PyPlan {
     }
 
     /// Draws the command line's two figures with matplotlib: the burn sequence (dv radial,
-    /// in-track and cross-track [m/s] against true longitude since the start [deg], as stems) and
-    /// the classical element errors, achieved - target, against time [h] (a [m], e, i, raan,
-    /// argp [deg]).
+    /// in-track and cross-track \[m/s\] against true longitude since the start \[deg\], as stems) and
+    /// the classical element errors, achieved - target, against time [h] (a \[m\], e, i, raan,
+    /// argp \[deg\]).
     ///
     /// Returns
     /// -------
@@ -648,9 +648,9 @@ impl PyPlan {
 /// Parameters
 /// ----------
 /// initial : array_like, (6,)
-///     Initial osculating classical elements (a [m], e, i [rad], raan [rad], argp [rad], f [rad]).
+///     Initial osculating classical elements (a \[m\], e, i \[rad\], raan \[rad\], argp \[rad\], f \[rad\]).
 /// target : array_like, (5,) or (6,)
-///     Target classical elements (a [m], e, i [rad], raan [rad], argp [rad]); f is ignored.
+///     Target classical elements (a \[m\], e, i \[rad\], raan \[rad\], argp \[rad\]); f is ignored.
 /// burn_spacing_deg : float
 ///     True-longitude step between burns, deg; must divide 360.
 /// revolutions : int
@@ -707,9 +707,9 @@ type ImpulsesOut<'py> = (Bound<'py, PyArray2<f64>>, f64, f64);
 /// ----------
 /// b : array_like, (5, 3N)
 ///     Control matrix (Eq 90): column block [:, 3j:3j+3] maps burn j's dv (radial, in-track,
-///     cross-track) [m/s] to the change in (a [m], xi, eta, zeta, psi).
+///     cross-track) \[m/s\] to the change in (a \[m\], xi, eta, zeta, psi).
 /// de : array_like, (5,)
-///     Required change in (a [m], xi, eta, zeta, psi).
+///     Required change in (a \[m\], xi, eta, zeta, psi).
 /// solver : {"structured", "clarabel"}, optional
 ///     The back end (default "structured").
 ///

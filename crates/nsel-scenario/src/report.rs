@@ -63,7 +63,7 @@ pub struct RevolutionJson {
     pub iterations: u32,
     /// Solves in this orbit (1 for feedback).
     pub shooting_iterations: usize,
-    /// Error left at the end of the orbit, target - achieved, (a [m], xi, eta, zeta, psi).
+    /// Error left at the end of the orbit, target - achieved, (a \[m\], xi, eta, zeta, psi).
     pub residual: [f64; 5],
     /// Elements the orbit's burns cannot move, left out of its solve (their requested change was
     /// within the tolerance).

@@ -44,7 +44,7 @@ pub fn burn_longitudes(lambda0: f64, spacing: f64) -> Result<Vec<f64>> {
 }
 
 /// The 5 x 3N control matrix B of Eq (90): column block j maps the j-th burn (radial, in-track,
-/// cross-track, m/s) to the change in (a [m], xi, eta, zeta, psi). Every element is frozen at the
+/// cross-track, m/s) to the change in (a \[m\], xi, eta, zeta, psi). Every element is frozen at the
 /// start of the correction orbit except r_j and lambda_j (Eqs 70-74), so block j is the first five
 /// rows of the GVE matrix (Eqs 62-66) at the frozen elements with lambda = lambda_j.
 ///

@@ -5,7 +5,7 @@
 //!   its certificate, and its alloc-only conic formulation (no solver dependency);
 //! * [`structured`]: the structured active-set interior-point back end (no_std, the default);
 //! * [`clarabel_backend`] (feature `clarabel`): the Clarabel back end, the reference;
-//! * [`solve`]: the choice of back end, and [`solve_impulses`] for your own B;
+//! * [`mod@solve`]: the choice of back end, and [`solve_impulses`] for your own B;
 //! * [`flight`]: correction orbits planned from the executed state, executed exactly.
 //!
 //! Everything but the Clarabel back end builds without `std` (`--no-default-features --features

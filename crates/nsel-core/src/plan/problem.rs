@@ -131,7 +131,7 @@ pub struct ImpulseProblem {
 }
 
 impl ImpulseProblem {
-    /// Validates and equilibrates `B` (5 x 3N, Eq 90) and `de` (a [m], xi, eta, zeta, psi). A row
+    /// Validates and equilibrates `B` (5 x 3N, Eq 90) and `de` (a \[m\], xi, eta, zeta, psi). A row
     /// the burns cannot move (see the module docs) is dropped only where de is exactly zero.
     ///
     /// # Errors

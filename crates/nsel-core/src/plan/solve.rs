@@ -102,7 +102,7 @@ pub fn solve(
 }
 
 /// `min sum_j ||dv_j||  s.t.  B dv = de` (Eq 92) for your own B (5 x 3N, columns per burn in the
-/// local radial / in-track / cross-track frame, m/s) and de (a [m], xi, eta, zeta, psi).
+/// local radial / in-track / cross-track frame, m/s) and de (a \[m\], xi, eta, zeta, psi).
 ///
 /// # Errors
 /// [`crate::Error::Dimension`] or [`crate::Error::NonFinite`] for bad input, then as [`solve`].

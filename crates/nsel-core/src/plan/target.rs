@@ -18,7 +18,7 @@ pub struct TargetElements {
 }
 
 impl TargetElements {
-    /// From classical (a [m], e, i, raan, argp [rad]) through Eq (1).
+    /// From classical (a \[m\], e, i, raan, argp \[rad\]) through Eq (1).
     ///
     /// # Errors
     /// Elements outside the domain (see [`ClassicalElements::validate`]).
@@ -89,7 +89,7 @@ impl TargetElements {
         ClassicalElements::from_nonsingular(&self.elements)
     }
 
-    /// A target that is the classical change (da [m], de, di, draan, dargp [rad]) from `initial`.
+    /// A target that is the classical change (da \[m\], de, di, draan, dargp \[rad\]) from `initial`.
     ///
     /// # Errors
     /// A resulting orbit outside the domain.

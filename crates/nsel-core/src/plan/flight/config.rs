@@ -108,7 +108,7 @@ impl Default for TargetTolerance {
 }
 
 impl TargetTolerance {
-    /// The tolerance of each row (a [m], xi, eta, zeta, psi).
+    /// The tolerance of each row (a \[m\], xi, eta, zeta, psi).
     pub fn rows(&self) -> nalgebra::Vector5<f64> {
         nalgebra::Vector5::new(
             self.a,
@@ -119,7 +119,7 @@ impl TargetTolerance {
         )
     }
 
-    /// Whether an error (a [m], xi, eta, zeta, psi) is within the tolerance.
+    /// Whether an error (a \[m\], xi, eta, zeta, psi) is within the tolerance.
     pub fn contains(&self, error: &[f64; 5]) -> bool {
         error[0].abs() <= self.a && error[1..].iter().all(|x| x.abs() <= self.elements)
     }

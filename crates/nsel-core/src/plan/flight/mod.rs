@@ -3,7 +3,7 @@
 //! At the start of each revolution the current state is converted to nonsingular elements, the
 //! remaining error over (a, xi, eta, zeta, psi) is formed, B is built at those elements (Eq 90) and
 //! the SOCP of Eq (92) is solved. The plan is then flown on the exact two-body trajectory
-//! ([`two_body`]). The next revolution starts from the state reached.
+//! (the `two_body` module). The next revolution starts from the state reached.
 //!
 //! Two strategies share that loop:
 //! * [`Strategy::Feedback`], the paper's: each orbit commands `de = target - current` once. The

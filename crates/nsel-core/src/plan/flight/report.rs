@@ -22,13 +22,13 @@ pub struct RevolutionReport {
     pub revolution: usize,
     /// Time at the start of the revolution, s.
     pub t_start: f64,
-    /// The commanded element change (a [m], xi, eta, zeta, psi) of the solve that was flown.
+    /// The commanded element change (a \[m\], xi, eta, zeta, psi) of the solve that was flown.
     pub commanded: [f64; 5],
     /// The SOCP solution that was flown (for shooting, the final iteration's).
     pub solution: ImpulseSolution,
     /// Solves performed in this orbit: 1 for feedback, the iteration count for shooting.
     pub shooting_iterations: usize,
-    /// Error left at the end of the orbit, target - achieved, over (a [m], xi, eta, zeta, psi).
+    /// Error left at the end of the orbit, target - achieved, over (a \[m\], xi, eta, zeta, psi).
     pub residual: [f64; 5],
 }
 
@@ -186,7 +186,7 @@ impl Plan {
             .sum()
     }
 
-    /// Final nonsingular errors, achieved minus target, over (a [m], xi, eta, zeta, psi).
+    /// Final nonsingular errors, achieved minus target, over (a \[m\], xi, eta, zeta, psi).
     pub fn final_error_nonsingular(&self) -> [f64; 5] {
         (-self.target.error_from(&self.final_elements)).into()
     }
