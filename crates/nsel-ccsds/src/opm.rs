@@ -60,6 +60,16 @@ pub enum ManeuverFrame {
     Inertial(Frame),
 }
 
+impl ManeuverFrame {
+    /// The `MAN_REF_FRAME` value: `RTN`, or the inertial frame's name.
+    pub fn ccsds_name(self) -> &'static str {
+        match self {
+            Self::Rtn => "RTN",
+            Self::Inertial(f) => f.ccsds_name(),
+        }
+    }
+}
+
 /// One maneuver block (CCSDS 502.0-B-3 section 3.2.4.7, Table 3-3), SI.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Maneuver {

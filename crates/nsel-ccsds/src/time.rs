@@ -189,6 +189,25 @@ impl Epoch {
         self.tai
     }
 
+    /// The UTC instant of a Unix time (seconds since 1970-01-01T00:00:00 UTC, leap seconds not
+    /// counted, as `SystemTime` and `SOURCE_DATE_EPOCH` give it), through the UTC calendar.
+    ///
+    /// # Errors
+    /// [`Error::Epoch`] for a time before 1972 (UTC with leap seconds) or past year 9999.
+    pub fn from_unix_seconds(seconds: i64) -> Result<Self> {
+        let (days, secs) = (seconds.div_euclid(86_400), seconds.rem_euclid(86_400));
+        let (year, month, day) = civil_from_days(days);
+        Self::parse_in(
+            &format!(
+                "{year:04}-{month:02}-{day:02}T{:02}:{:02}:{:02}",
+                secs / 3600,
+                secs / 60 % 60,
+                secs % 60
+            ),
+            TimeSystem::Utc,
+        )
+    }
+
     /// The epoch `dt_s` SI seconds later (earlier when negative), counted in TAI so that leap
     /// seconds are elapsed time. Beyond hifitime's range (about +-32768 centuries) it saturates.
     ///
@@ -239,6 +258,21 @@ impl Epoch {
 }
 
 /// Splits `YYYY-MM-DDThh:mm:ss[.d...][Z]` or `YYYY-DDDThh:mm:ss[.d...][Z]` into fields.
+/// The proleptic Gregorian date of a day count from 1970-01-01 (H. Hinnant, "chrono-Compatible
+/// Low-Level Date Algorithms", `civil_from_days`).
+fn civil_from_days(days: i64) -> (i64, u32, u32) {
+    let z = days + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z.rem_euclid(146_097);
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let day = (doy - (153 * mp + 2) / 5 + 1) as u32;
+    let month = if mp < 10 { mp + 3 } else { mp - 9 } as u32;
+    let year = yoe + era * 400 + i64::from(month <= 2);
+    (year, month, day)
+}
+
 fn parse_fields(text: &str) -> core::result::Result<Fields, String> {
     let form = "expected YYYY-MM-DDThh:mm:ss[.fff] or YYYY-DDDThh:mm:ss[.fff]";
     let body = text.strip_suffix('Z').unwrap_or(text);
@@ -361,6 +395,19 @@ mod tests {
 
     fn utc(text: &str) -> Epoch {
         Epoch::parse_in(text, TimeSystem::Utc).unwrap()
+    }
+
+    #[test]
+    fn unix_seconds_are_utc_calendar_seconds() {
+        assert_eq!(
+            Epoch::from_unix_seconds(1_483_228_800).unwrap(),
+            utc("2017-01-01T00:00:00")
+        );
+        assert_eq!(
+            Epoch::from_unix_seconds(1_798_761_599).unwrap(),
+            utc("2026-12-31T23:59:59")
+        );
+        assert!(Epoch::from_unix_seconds(-86_400 * 365 * 10).is_err());
     }
 
     #[test]

@@ -14,7 +14,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand, ValueEnum};
 use nsel_core::plan::{SolverKind, Strategy};
 use nsel_core::validation::{linear_map_accuracy, table1_chief, table1_deputy};
-use nsel_scenario::{Scenario, ScenarioError, report};
+use nsel_scenario::{Epoch, Scenario, ScenarioError, messages, report};
 
 /// Fuel-optimal N-impulse maneuver planning with nonsingular elements (Anderson & Schaub 2012).
 #[derive(Parser, Debug)]
@@ -54,6 +54,13 @@ struct PlanArgs {
     /// Override the scenario's SOCP solver.
     #[arg(long, value_enum)]
     solver: Option<SolverArg>,
+    /// OEM sample step, s (with --format oem).
+    #[arg(long, default_value_t = 600.0, value_name = "S")]
+    step_s: f64,
+    /// CREATION_DATE of an OPM or OEM, e.g. "2027-01-01T00:00:00 UTC" (default: SOURCE_DATE_EPOCH
+    /// when set, else now).
+    #[arg(long, value_name = "EPOCH")]
+    creation_date: Option<String>,
 }
 
 #[derive(clap::Args, Debug)]
@@ -80,6 +87,12 @@ enum Format {
     Json,
     /// One row per burn (plan only).
     Csv,
+    /// A CCSDS OPM (KVN 3.0): the initial state and one maneuver block per burn (plan only; needs
+    /// an epoch and the scenario keys spacecraft.mass_kg and spacecraft.isp_s).
+    Opm,
+    /// A CCSDS OEM (KVN 3.0) of the executed trajectory, every --step-s (plan only; needs an
+    /// epoch).
+    Oem,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -106,8 +119,15 @@ struct Failure {
 
 impl From<ScenarioError> for Failure {
     fn from(e: ScenarioError) -> Self {
+        let code = if e.is_missing_file() {
+            66
+        } else if e.is_usage() {
+            2
+        } else {
+            65
+        };
         Self {
-            code: if e.is_missing_file() { 66 } else { 65 },
+            code,
             message: e.to_string(),
         }
     }
@@ -184,6 +204,28 @@ fn run_plan(args: &PlanArgs) -> Result<(), Failure> {
             report::plan_json(&scenario, &plan).map_err(|e| core_failure(&origin, e))? + "\n"
         }
         Format::Csv => output::plan_csv(&plan),
+        Format::Opm | Format::Oem => {
+            let created = match &args.creation_date {
+                Some(text) => Epoch::parse(text).map_err(|e| Failure {
+                    code: 2,
+                    message: format!("--creation-date: {e}"),
+                })?,
+                None => messages::creation_date_now()?,
+            };
+            let context = |e: ScenarioError| match e {
+                ScenarioError::Core(e) => core_failure(&origin, e),
+                other => {
+                    let mut f = Failure::from(other);
+                    f.message = format!("{origin}: {}", f.message);
+                    f
+                }
+            };
+            if args.format == Format::Opm {
+                messages::plan_opm(&scenario, &plan, created).map_err(context)?
+            } else {
+                messages::plan_oem(&scenario, &plan, args.step_s, created).map_err(context)?
+            }
+        }
     };
     if let Some(dir) = &args.plot {
         plot::write_figures(dir, &scenario, &plan)
@@ -221,10 +263,10 @@ fn run_validate(args: &ValidateArgs) -> Result<(), Failure> {
     let text = match args.format {
         Format::Json => report::validation_json(&report) + "\n",
         Format::Table => output::validation_table(&report, args.orbits),
-        Format::Csv => {
+        Format::Csv | Format::Opm | Format::Oem => {
             return Err(Failure {
                 code: 2,
-                message: "validate: --format csv is not available; use table or json".into(),
+                message: "validate: only --format table or json is available".into(),
             });
         }
     };

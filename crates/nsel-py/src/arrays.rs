@@ -13,7 +13,7 @@ use crate::errors::invalid_input;
 /// Any array-like converted to a float64 array (lists, tuples, int arrays ...).
 type ArrayIn<'py> = PyArrayLikeDyn<'py, f64, AllowTypeChange>;
 
-/// An inertial state as numpy arrays (r \[m\], v \[m/s\]), each (3,).
+/// An inertial state as numpy arrays (r [m], v [m/s]), each (3,).
 pub(crate) type StateArrays<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>);
 
 /// The shape of a batch of `K`-vectors.

@@ -83,13 +83,13 @@ fn state_rows(r: &Bound<'_, PyAny>, v: &Bound<'_, PyAny>) -> PyResult<(Vec<[f64;
 /// Parameters
 /// ----------
 /// coe : array_like, shape (6,) or (n, 6)
-///     Classical elements (a \[m\], e, i \[rad\], raan \[rad\], argp \[rad\], f \[rad\]); 0 <= e < 1,
+///     Classical elements (a [m], e, i [rad], raan [rad], argp [rad], f [rad]); 0 <= e < 1,
 ///     0 <= i < pi.
 ///
 /// Returns
 /// -------
 /// numpy.ndarray of float64, the shape of `coe`
-///     (a \[m\], xi, eta, zeta, psi, lambda \[rad\]) with xi = e sin(argp + raan),
+///     (a [m], xi, eta, zeta, psi, lambda [rad]) with xi = e sin(argp + raan),
 ///     eta = e cos(argp + raan), zeta = sin(i/2) sin(raan), psi = sin(i/2) cos(raan),
 ///     lambda = f + argp + raan wrapped to [0, 2 pi).
 ///
@@ -118,13 +118,13 @@ pub(crate) fn nonsingular_from_classical<'py>(
 /// Parameters
 /// ----------
 /// nse : array_like, shape (6,) or (n, 6)
-///     Nonsingular elements (a \[m\], xi, eta, zeta, psi, lambda \[rad\]); xi^2 + eta^2 < 1,
+///     Nonsingular elements (a [m], xi, eta, zeta, psi, lambda [rad]); xi^2 + eta^2 < 1,
 ///     zeta^2 + psi^2 < 1.
 ///
 /// Returns
 /// -------
 /// numpy.ndarray of float64, the shape of `nse`
-///     (a \[m\], e, i \[rad\], raan \[rad\], argp \[rad\], f \[rad\]).
+///     (a [m], e, i [rad], raan [rad], argp [rad], f [rad]).
 ///
 /// Raises
 /// ------
@@ -150,7 +150,7 @@ pub(crate) fn classical_from_nonsingular<'py>(
 /// Parameters
 /// ----------
 /// coe : array_like, shape (6,) or (n, 6)
-///     Classical elements (a \[m\], e, i \[rad\], raan \[rad\], argp \[rad\], f \[rad\]).
+///     Classical elements (a [m], e, i [rad], raan [rad], argp [rad], f [rad]).
 /// mu : float, optional
 ///     Gravitational parameter, m^3/s^2 (default MU_EARTH).
 ///
@@ -185,7 +185,7 @@ pub(crate) fn cartesian_from_classical<'py>(
 /// Parameters
 /// ----------
 /// nse : array_like, shape (6,) or (n, 6)
-///     Nonsingular elements (a \[m\], xi, eta, zeta, psi, lambda \[rad\]).
+///     Nonsingular elements (a [m], xi, eta, zeta, psi, lambda [rad]).
 /// mu : float, optional
 ///     Gravitational parameter, m^3/s^2 (default MU_EARTH).
 ///
@@ -227,7 +227,7 @@ pub(crate) fn cartesian_from_nonsingular<'py>(
 /// Returns
 /// -------
 /// numpy.ndarray of float64, (6,) or (n, 6)
-///     (a \[m\], e, i \[rad\], raan \[rad\], argp \[rad\], f \[rad\]).
+///     (a [m], e, i [rad], raan [rad], argp [rad], f [rad]).
 ///
 /// Raises
 /// ------
@@ -262,7 +262,7 @@ pub(crate) fn classical_from_cartesian<'py>(
 /// Returns
 /// -------
 /// numpy.ndarray of float64, (6,) or (n, 6)
-///     (a \[m\], xi, eta, zeta, psi, lambda \[rad\]).
+///     (a [m], xi, eta, zeta, psi, lambda [rad]).
 ///
 /// Raises
 /// ------

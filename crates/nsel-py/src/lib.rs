@@ -4,11 +4,16 @@
 //! nsel-core or nsel-scenario (with the interpreter released for anything that takes time) and
 //! copies the result into new float64 numpy arrays. Planning and the JSON report go through
 //! `nsel_scenario`, the same code as the `nsel` command line.
+//!
+//! The doc comments of the `#[pyfunction]`s and `#[pyclass]`es are the Python docstrings
+//! (numpydoc, with units as `[m]`), not rustdoc markup, so rustdoc's link check is off here.
+#![allow(rustdoc::broken_intra_doc_links)]
 
 mod arrays;
 mod elements;
 mod errors;
 mod linear;
+mod messages;
 mod planning;
 
 use pyo3::prelude::*;
@@ -36,5 +41,7 @@ fn nsel_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<planning::PyScenario>()?;
     m.add_class::<planning::PyPlan>()?;
     m.add_class::<linear::PyAccuracyReport>()?;
+    m.add_function(wrap_pyfunction!(messages::read_opm, m)?)?;
+    m.add_class::<messages::PyOpm>()?;
     Ok(())
 }

@@ -31,7 +31,7 @@ fn join(r: [f64; 3], v: [f64; 3]) -> [f64; 6] {
 /// Returns
 /// -------
 /// numpy.ndarray of float64, (6,)
-///     (x, y, z \[m\], x', y', z' \[m/s\]), the velocity seen in the rotating frame.
+///     (x, y, z [m], x', y', z' [m/s]), the velocity seen in the rotating frame.
 ///
 /// Raises
 /// ------
@@ -59,19 +59,19 @@ fn nonsingular(nse: &Bound<'_, PyAny>, name: &str) -> PyResult<NonsingularElemen
 }
 
 /// The 6x6 matrix A(e_c) of Eq (35): the deputy's Hill state is approximately A @ de, with the
-/// element difference de = e_deputy - e_chief = (da \[m\], dxi, deta, dzeta, dpsi, dlambda \[rad\]).
+/// element difference de = e_deputy - e_chief = (da [m], dxi, deta, dzeta, dpsi, dlambda [rad]).
 ///
 /// Parameters
 /// ----------
 /// nse_chief : array_like, (6,)
-///     The chief's nonsingular elements (a \[m\], xi, eta, zeta, psi, lambda \[rad\]).
+///     The chief's nonsingular elements (a [m], xi, eta, zeta, psi, lambda [rad]).
 /// mu : float, optional
 ///     Gravitational parameter, m^3/s^2 (default MU_EARTH).
 ///
 /// Returns
 /// -------
 /// numpy.ndarray of float64, (6, 6)
-///     Rows (x, y, z \[m\], x', y', z' \[m/s\]), columns (a \[m\], xi, eta, zeta, psi, lambda \[rad\]):
+///     Rows (x, y, z [m], x', y', z' [m/s]), columns (a [m], xi, eta, zeta, psi, lambda [rad]):
 ///     entry [i, j] is d(row i) / d(element j).
 ///
 /// Raises
@@ -90,19 +90,19 @@ pub(crate) fn hill_map<'py>(
 }
 
 /// The 6x3 matrix G(e) of the Gauss variational equations (Eqs 56-61): the element change of a
-/// small impulse dv = (radial, in-track, cross-track) \[m/s\] is approximately G @ dv (Eqs 62-67).
+/// small impulse dv = (radial, in-track, cross-track) [m/s] is approximately G @ dv (Eqs 62-67).
 ///
 /// Parameters
 /// ----------
 /// nse : array_like, (6,)
-///     Nonsingular elements (a \[m\], xi, eta, zeta, psi, lambda \[rad\]) at the impulse.
+///     Nonsingular elements (a [m], xi, eta, zeta, psi, lambda [rad]) at the impulse.
 /// mu : float, optional
 ///     Gravitational parameter, m^3/s^2 (default MU_EARTH).
 ///
 /// Returns
 /// -------
 /// numpy.ndarray of float64, (6, 3)
-///     Rows (a \[m\], xi, eta, zeta, psi, lambda \[rad\]) per m/s of (radial, in-track, cross-track).
+///     Rows (a [m], xi, eta, zeta, psi, lambda [rad]) per m/s of (radial, in-track, cross-track).
 ///
 /// Raises
 /// ------
@@ -122,13 +122,13 @@ pub(crate) fn gve_matrix<'py>(
 /// The 5 x 3N control matrix B of Eq (90) for N = 2 pi / burn_spacing burns per orbit.
 ///
 /// Burn j (j = 1..N) is at true longitude lambda_j = lambda + j burn_spacing (Eq 95); column block
-/// [:, 3(j-1):3j] maps its dv (radial, in-track, cross-track) \[m/s\] to the change in
-/// (a \[m\], xi, eta, zeta, psi), with the elements frozen at `nse` except r and lambda (Eqs 70-74).
+/// [:, 3(j-1):3j] maps its dv (radial, in-track, cross-track) [m/s] to the change in
+/// (a [m], xi, eta, zeta, psi), with the elements frozen at `nse` except r and lambda (Eqs 70-74).
 ///
 /// Parameters
 /// ----------
 /// nse : array_like, (6,)
-///     Nonsingular elements (a \[m\], xi, eta, zeta, psi, lambda \[rad\]) at the start of the orbit.
+///     Nonsingular elements (a [m], xi, eta, zeta, psi, lambda [rad]) at the start of the orbit.
 /// burn_spacing : float
 ///     True-longitude step between burns, rad, in (0, 2 pi]; must divide 2 pi (to 1e-9).
 /// mu : float, optional
@@ -215,14 +215,14 @@ impl PyAccuracyReport {
         vec_out(py, self.column(|s| s.hcw.velocity_m_s))
     }
 
-    /// Largest (position \[m\], velocity \[m/s\]) errors of the linear map over the span.
+    /// Largest (position [m], velocity [m/s]) errors of the linear map over the span.
     #[getter]
     fn linear_map_max(&self) -> (f64, f64) {
         let m = self.report.linear_map_max;
         (m.position_m, m.velocity_m_s)
     }
 
-    /// Largest (position \[m\], velocity \[m/s\]) errors of HCW over the span.
+    /// Largest (position [m], velocity [m/s]) errors of HCW over the span.
     #[getter]
     fn hcw_max(&self) -> (f64, f64) {
         let m = self.report.hcw_max;
@@ -250,7 +250,7 @@ impl PyAccuracyReport {
 /// Parameters
 /// ----------
 /// chief, deputy : array_like, (6,)
-///     Classical elements (a \[m\], e, i \[rad\], raan \[rad\], argp \[rad\], f \[rad\]).
+///     Classical elements (a [m], e, i [rad], raan [rad], argp [rad], f [rad]).
 /// orbits : float, optional
 ///     Span in chief periods (default 5).
 /// samples : int, optional

@@ -11,8 +11,9 @@ use nsel_core::plan::{
     burn_count,
 };
 use nsel_core::{CartesianState, MU_EARTH};
+use nsel_scenario::messages::{creation_date_now, plan_oem, plan_opm};
 use nsel_scenario::report::plan_json;
-use nsel_scenario::{Initial, Scenario};
+use nsel_scenario::{DEFAULT_MIN_BURN_M_S, Epoch, Initial, Scenario, Spacecraft};
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
@@ -20,7 +21,7 @@ use pyo3::types::PyBytes;
 
 use crate::arrays::{StateArrays, int_out, matrix, matrix_out, vec_out, vector, vector_of};
 use crate::elements::classical;
-use crate::errors::{CoreResultExt, invalid_input, scenario_error};
+use crate::errors::{CoreError, CoreResultExt, invalid_input, scenario_error};
 
 /// Degrees to radians, written as the scenario files are read (`spacing_deg * DEG`), so the same
 /// spacing in degrees gives the same radians bit for bit.
@@ -46,6 +47,22 @@ pub(crate) fn count(value: &Bound<'_, PyAny>, name: &str, min: i64) -> PyResult<
         )));
     }
     Ok(usize::try_from(n).unwrap_or(usize::MAX))
+}
+
+/// A message's CREATION_DATE: the caller's, or now.
+fn created(text: Option<&str>) -> PyResult<Epoch> {
+    match text {
+        Some(t) => Epoch::parse(t).map_err(|e| invalid_input(format!("creation_date: {e}"))),
+        None => creation_date_now().map_err(message_error),
+    }
+}
+
+/// A message that cannot be written: bad input (InvalidInputError), or the core's own error.
+fn message_error(e: nsel_scenario::ScenarioError) -> PyErr {
+    match e {
+        nsel_scenario::ScenarioError::Core(e) => CoreError::from(e).into(),
+        other => invalid_input(other.to_string()),
+    }
 }
 
 /// What `__reduce__` returns: the class's `_from_bytes` and its argument.
@@ -84,9 +101,9 @@ fn state_out<'py>(py: Python<'py>, s: &CartesianState) -> StateArrays<'py> {
 /// Parameters
 /// ----------
 /// initial : array_like, (6,)
-///     Initial osculating classical elements (a \[m\], e, i \[rad\], raan \[rad\], argp \[rad\], f \[rad\]).
+///     Initial osculating classical elements (a [m], e, i [rad], raan [rad], argp [rad], f [rad]).
 /// target : array_like, (5,) or (6,)
-///     Target classical elements (a \[m\], e, i \[rad\], raan \[rad\], argp \[rad\]); a sixth entry (f) is
+///     Target classical elements (a [m], e, i [rad], raan [rad], argp [rad]); a sixth entry (f) is
 ///     ignored, since lambda is not controlled.
 /// burn_spacing_deg : float
 ///     True-longitude step between burns, deg; must divide 360.
@@ -99,6 +116,12 @@ fn state_out<'py>(py: Python<'py>, s: &CartesianState) -> StateArrays<'py> {
 ///     each orbit on the exact trajectory until it ends on the target).
 /// name : str or None, optional
 ///     A name for reports.
+/// epoch : str or None, optional
+///     The epoch of the start, ISO 8601 with its time scale ("2027-01-01T00:00:00 UTC"; UTC, TAI,
+///     TT, TDB or GPST): needed by `Plan.to_opm` and `Plan.to_oem`.
+/// mass_kg, isp_s : float or None, optional
+///     The spacecraft's mass at the start [kg] and its thrusters' specific impulse [s]: needed by
+///     `Plan.to_opm` (MAN_DELTA_MASS).
 ///
 /// Raises
 /// ------
@@ -137,7 +160,7 @@ impl PyScenario {
 #[pymethods]
 impl PyScenario {
     #[new]
-    #[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback", solver = "structured", name = None))]
+    #[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback", solver = "structured", name = None, epoch = None, mass_kg = None, isp_s = None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         initial: &Bound<'_, PyAny>,
@@ -148,7 +171,20 @@ impl PyScenario {
         strategy: &str,
         solver: &str,
         name: Option<String>,
+        epoch: Option<&str>,
+        mass_kg: Option<f64>,
+        isp_s: Option<f64>,
     ) -> PyResult<Self> {
+        let epoch = epoch
+            .map(|text| Epoch::parse(text).map_err(|e| invalid_input(format!("epoch: {e}"))))
+            .transpose()?;
+        for (key, value) in [("mass_kg", mass_kg), ("isp_s", isp_s)] {
+            if value.is_some_and(|x| !(x.is_finite() && x > 0.0)) {
+                return Err(invalid_input(format!(
+                    "{key} must be finite and > 0, got {value:?}"
+                )));
+            }
+        }
         let revolutions = count(revolutions, "revolutions", 1)?;
         let config = PlanConfig {
             mu,
@@ -169,6 +205,13 @@ impl PyScenario {
         Ok(Self {
             inner: Scenario {
                 name,
+                epoch,
+                spacecraft: Spacecraft {
+                    mass_kg,
+                    isp_s,
+                    ..Spacecraft::default()
+                },
+                min_burn_m_s: DEFAULT_MIN_BURN_M_S,
                 initial: Initial::Classical(initial),
                 target,
                 config,
@@ -300,13 +343,13 @@ impl PyScenario {
         self.inner.config.solver.kind.as_str()
     }
 
-    /// The initial inertial state (r \[m\], v \[m/s\]), each (3,).
+    /// The initial inertial state (r [m], v [m/s]), each (3,).
     #[getter]
     fn initial_state<'py>(&self, py: Python<'py>) -> PyResult<StateArrays<'py>> {
         Ok(state_out(py, &self.inner.initial_state().py()?))
     }
 
-    /// The controlled target elements (a \[m\], xi, eta, zeta, psi), (5,).
+    /// The controlled target elements (a [m], xi, eta, zeta, psi), (5,).
     #[getter]
     fn target<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         vec_out(py, self.inner.target.to_vector().iter().copied().collect())
@@ -439,7 +482,7 @@ impl PyPlan {
         )
     }
 
-    /// Error left at the end of each orbit, target - achieved, over (a \[m\], xi, eta, zeta, psi),
+    /// Error left at the end of each orbit, target - achieved, over (a [m], xi, eta, zeta, psi),
     /// (R, 5).
     #[getter]
     fn residuals<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
@@ -512,7 +555,7 @@ impl PyPlan {
         self.to_dict(py)?.get_item("final_error_nonsingular")
     }
 
-    /// The inertial state after the last burn (r \[m\], v \[m/s\]), each (3,).
+    /// The inertial state after the last burn (r [m], v [m/s]), each (3,).
     #[getter]
     fn final_state<'py>(&self, py: Python<'py>) -> StateArrays<'py> {
         state_out(py, &self.plan.final_state)
@@ -538,7 +581,7 @@ impl PyPlan {
         Ok(vec_out(py, self.history(py)?.iter().map(|h| h.t).collect()))
     }
 
-    /// Osculating classical elements along the trajectory (a \[m\], e, i, raan, argp, f \[rad\]),
+    /// Osculating classical elements along the trajectory (a [m], e, i, raan, argp, f [rad]),
     /// (n, 6).
     #[getter]
     fn history_classical<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
@@ -549,8 +592,8 @@ impl PyPlan {
         }))
     }
 
-    /// Osculating nonsingular elements along the trajectory (a \[m\], xi, eta, zeta, psi,
-    /// lambda \[rad\]), (n, 6).
+    /// Osculating nonsingular elements along the trajectory (a [m], xi, eta, zeta, psi,
+    /// lambda [rad]), (n, 6).
     #[getter]
     fn history_nonsingular<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let h = self.history(py)?;
@@ -559,8 +602,8 @@ impl PyPlan {
         }))
     }
 
-    /// Classical element errors along the trajectory, achieved - target (a \[m\], e, i, raan,
-    /// argp \[rad\]; angles wrapped to (-pi, pi], undefined ones 0), (n, 5): the data of the
+    /// Classical element errors along the trajectory, achieved - target (a [m], e, i, raan,
+    /// argp [rad]; angles wrapped to (-pi, pi], undefined ones 0), (n, 5): the data of the
     /// command line's errors figure.
     #[getter]
     fn history_error<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
@@ -598,6 +641,43 @@ impl PyPlan {
         Ok(Self::new(scenario, plan))
     }
 
+    /// The plan as a CCSDS OPM (KVN 3.0), byte for byte `nsel plan SCENARIO --format opm`: the
+    /// initial state in EME2000 and UTC, and one maneuver block per burn (RTN, km/s) with its
+    /// MAN_DELTA_MASS from the rocket equation.
+    ///
+    /// Parameters
+    /// ----------
+    /// creation_date : str or None, optional
+    ///     CREATION_DATE with its time scale (default: SOURCE_DATE_EPOCH when set, else now).
+    ///
+    /// Raises
+    /// ------
+    /// InvalidInputError
+    ///     No epoch, no mass_kg or isp_s, or a bad creation date.
+    #[pyo3(signature = (creation_date = None))]
+    fn to_opm(&self, creation_date: Option<&str>) -> PyResult<String> {
+        plan_opm(&self.scenario, &self.plan, created(creation_date)?).map_err(message_error)
+    }
+
+    /// The executed trajectory as a CCSDS OEM (KVN 3.0, EME2000, UTC), byte for byte
+    /// `nsel plan SCENARIO --format oem --step-s STEP`: one segment per coast arc between burns.
+    ///
+    /// Parameters
+    /// ----------
+    /// step_s : float, optional
+    ///     Sample step [s] (default 600).
+    /// creation_date : str or None, optional
+    ///     CREATION_DATE with its time scale (default: SOURCE_DATE_EPOCH when set, else now).
+    ///
+    /// Raises
+    /// ------
+    /// InvalidInputError
+    ///     No epoch, a step outside 1 ms to 1e7 s, or a bad creation date.
+    #[pyo3(signature = (step_s = 600.0, creation_date = None))]
+    fn to_oem(&self, step_s: f64, creation_date: Option<&str>) -> PyResult<String> {
+        plan_oem(&self.scenario, &self.plan, step_s, created(creation_date)?).map_err(message_error)
+    }
+
     /// The JSON report, exactly as `nsel plan SCENARIO --format json` prints it (without the
     /// final newline). Units are in the keys.
     fn to_json(&self, py: Python<'_>) -> PyResult<String> {
@@ -610,9 +690,9 @@ impl PyPlan {
     }
 
     /// Draws the command line's two figures with matplotlib: the burn sequence (dv radial,
-    /// in-track and cross-track \[m/s\] against true longitude since the start \[deg\], as stems) and
-    /// the classical element errors, achieved - target, against time [h] (a \[m\], e, i, raan,
-    /// argp \[deg\]).
+    /// in-track and cross-track [m/s] against true longitude since the start [deg], as stems) and
+    /// the classical element errors, achieved - target, against time [h] (a [m], e, i, raan,
+    /// argp [deg]).
     ///
     /// Returns
     /// -------
@@ -648,9 +728,9 @@ impl PyPlan {
 /// Parameters
 /// ----------
 /// initial : array_like, (6,)
-///     Initial osculating classical elements (a \[m\], e, i \[rad\], raan \[rad\], argp \[rad\], f \[rad\]).
+///     Initial osculating classical elements (a [m], e, i [rad], raan [rad], argp [rad], f [rad]).
 /// target : array_like, (5,) or (6,)
-///     Target classical elements (a \[m\], e, i \[rad\], raan \[rad\], argp \[rad\]); f is ignored.
+///     Target classical elements (a [m], e, i [rad], raan [rad], argp [rad]); f is ignored.
 /// burn_spacing_deg : float
 ///     True-longitude step between burns, deg; must divide 360.
 /// revolutions : int
@@ -658,6 +738,11 @@ impl PyPlan {
 /// mu : float, optional
 ///     Gravitational parameter, m^3/s^2 (default MU_EARTH).
 /// strategy : {"feedback", "shooting"}, optional
+/// solver : {"structured", "clarabel"}, optional
+/// epoch : str or None, optional
+///     The epoch of the start with its time scale, for `Plan.to_opm` and `Plan.to_oem`.
+/// mass_kg, isp_s : float or None, optional
+///     Mass at the start [kg] and specific impulse [s], for `Plan.to_opm`.
 ///
 /// Returns
 /// -------
@@ -673,7 +758,7 @@ impl PyPlan {
 /// SolverError
 ///     The conic solver failed; ShootingError if shooting did not converge.
 #[pyfunction]
-#[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback", solver = "structured"))]
+#[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback", solver = "structured", epoch = None, mass_kg = None, isp_s = None))]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn plan(
     py: Python<'_>,
@@ -684,6 +769,9 @@ pub(crate) fn plan(
     mu: f64,
     strategy: &str,
     solver: &str,
+    epoch: Option<&str>,
+    mass_kg: Option<f64>,
+    isp_s: Option<f64>,
 ) -> PyResult<PyPlan> {
     PyScenario::new(
         initial,
@@ -694,6 +782,9 @@ pub(crate) fn plan(
         strategy,
         solver,
         None,
+        epoch,
+        mass_kg,
+        isp_s,
     )?
     .run(py)
 }
@@ -707,9 +798,9 @@ type ImpulsesOut<'py> = (Bound<'py, PyArray2<f64>>, f64, f64);
 /// ----------
 /// b : array_like, (5, 3N)
 ///     Control matrix (Eq 90): column block [:, 3j:3j+3] maps burn j's dv (radial, in-track,
-///     cross-track) \[m/s\] to the change in (a \[m\], xi, eta, zeta, psi).
+///     cross-track) [m/s] to the change in (a [m], xi, eta, zeta, psi).
 /// de : array_like, (5,)
-///     Required change in (a \[m\], xi, eta, zeta, psi).
+///     Required change in (a [m], xi, eta, zeta, psi).
 /// solver : {"structured", "clarabel"}, optional
 ///     The back end (default "structured").
 ///

@@ -31,6 +31,20 @@ pub enum ScenarioError {
         /// The problem.
         problem: String,
     },
+    /// An output that needs scenario keys the scenario does not have (a usage problem: the CLI's
+    /// exit code 2).
+    Needs {
+        /// What was asked for ("an OPM", ...).
+        output: &'static str,
+        /// The keys it needs, as `table.key`.
+        keys: String,
+        /// How to add them.
+        hint: String,
+    },
+    /// A CCSDS message could not be written (a value the standard does not allow).
+    Message(nsel_ccsds::Error),
+    /// The planner or the element conversions failed.
+    Core(nsel_core::Error),
     /// A value outside the domain (negative a, e >= 1, a spacing that does not divide 360 deg ...).
     Value {
         /// The file.
@@ -46,6 +60,23 @@ impl ScenarioError {
     /// Whether the error is a missing or unreadable file (the CLI's exit code 66).
     pub fn is_missing_file(&self) -> bool {
         matches!(self, Self::Io { .. })
+    }
+
+    /// Whether the error is a missing key for an output (the CLI's exit code 2, usage).
+    pub fn is_usage(&self) -> bool {
+        matches!(self, Self::Needs { .. })
+    }
+}
+
+impl From<nsel_ccsds::Error> for ScenarioError {
+    fn from(e: nsel_ccsds::Error) -> Self {
+        Self::Message(e)
+    }
+}
+
+impl From<nsel_core::Error> for ScenarioError {
+    fn from(e: nsel_core::Error) -> Self {
+        Self::Core(e)
     }
 }
 
@@ -63,8 +94,21 @@ impl fmt::Display for ScenarioError {
             Self::Key { path, key, problem } | Self::Value { path, key, problem } => {
                 write!(f, "{}: {key}: {problem}", path.display())
             }
+            Self::Needs { output, keys, hint } => {
+                write!(f, "{output} needs {keys}: {hint}")
+            }
+            Self::Message(e) => write!(f, "{e}"),
+            Self::Core(e) => write!(f, "{e}"),
         }
     }
 }
 
-impl std::error::Error for ScenarioError {}
+impl std::error::Error for ScenarioError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            Self::Message(e) => Some(e),
+            Self::Core(e) => Some(e),
+            _ => None,
+        }
+    }
+}

@@ -7,11 +7,24 @@ use serde::Deserialize;
 #[serde(deny_unknown_fields)]
 pub(crate) struct ScenarioFile {
     pub name: Option<String>,
+    pub epoch: Option<String>,
     pub mu_km3_s2: Option<f64>,
     pub initial: Option<InitialTable>,
     pub target: Option<TargetTable>,
     pub change: Option<ChangeTable>,
     pub plan: Option<PlanTable>,
+    pub spacecraft: Option<SpacecraftTable>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct SpacecraftTable {
+    pub object_name: Option<String>,
+    pub object_id: Option<String>,
+    pub mass_kg: Option<f64>,
+    pub isp_s: Option<f64>,
+    pub srp_area_m2: Option<f64>,
+    pub cr: Option<f64>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -25,6 +38,7 @@ pub(crate) struct InitialTable {
     pub f_deg: Option<f64>,
     pub r_km: Option<[f64; 3]>,
     pub v_km_s: Option<[f64; 3]>,
+    pub opm: Option<String>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -59,4 +73,5 @@ pub(crate) struct PlanTable {
     pub strategy: Option<String>,
     pub solver: Option<String>,
     pub min_radius_km: Option<f64>,
+    pub min_burn_m_s: Option<f64>,
 }

@@ -6,10 +6,15 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+mod epoch_serde;
 mod error;
 mod file;
+pub mod messages;
 pub mod report;
 mod scenario;
+mod spacecraft;
 
 pub use error::ScenarioError;
-pub use scenario::{Initial, MAX_SCENARIO_BYTES, Scenario, config_error_key};
+pub use nsel_ccsds::Epoch;
+pub use scenario::{DEFAULT_MIN_BURN_M_S, Initial, MAX_SCENARIO_BYTES, Scenario, config_error_key};
+pub use spacecraft::Spacecraft;

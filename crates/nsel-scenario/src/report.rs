@@ -1,6 +1,7 @@
 //! The JSON report of a plan: the schema the CLI prints with `--format json` and the Python
 //! `Plan.to_dict()` returns. Units are in the key names.
 
+use nsel_ccsds::TimeSystem;
 use nsel_core::plan::Plan;
 use nsel_core::validation::AccuracyReport;
 use serde::Serialize;
@@ -14,6 +15,9 @@ const DEG: f64 = 180.0 / std::f64::consts::PI;
 pub struct PlanReport {
     /// Scenario name, if any.
     pub name: Option<String>,
+    /// The epoch of the start (t = 0), ISO 8601 UTC to the millisecond; absent without an epoch.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub epoch_utc: Option<String>,
     /// "feedback" or "shooting".
     pub strategy: &'static str,
     /// "structured" or "clarabel".
@@ -90,6 +94,9 @@ pub struct BurnJson {
     pub longitude_deg: f64,
     /// Time since the start, s.
     pub t_s: f64,
+    /// The burn's epoch, ISO 8601 UTC to the millisecond; absent without an epoch.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub epoch_utc: Option<String>,
     /// dv in the local radial / in-track / cross-track frame, m/s.
     pub dv_rtn_m_s: [f64; 3],
     /// dv in the inertial frame, m/s.
@@ -164,8 +171,21 @@ pub fn plan_report(scenario: &Scenario, plan: &Plan) -> nsel_core::Result<PlanRe
     let err = plan.final_error()?;
     let ns = plan.final_error_nonsingular();
     let config = &scenario.config;
+    let utc = |t: f64| -> nsel_core::Result<Option<String>> {
+        scenario
+            .epoch
+            .map(|e| {
+                e.add_seconds(t)
+                    .map(|at| at.format(TimeSystem::Utc, 3))
+                    .map_err(|_| nsel_core::Error::NonFiniteResult {
+                        what: "a burn epoch",
+                    })
+            })
+            .transpose()
+    };
     Ok(PlanReport {
         name: scenario.name.clone(),
+        epoch_utc: utc(0.0)?,
         strategy: config.strategy.as_str(),
         solver: config.solver.kind.as_str(),
         mu_km3_s2: config.mu * 1e-9,
@@ -196,16 +216,19 @@ pub fn plan_report(scenario: &Scenario, plan: &Plan) -> nsel_core::Result<PlanRe
         burns: plan
             .burns
             .iter()
-            .map(|b| BurnJson {
-                revolution: b.revolution,
-                index: b.index,
-                longitude_deg: b.longitude * DEG,
-                t_s: b.t,
-                dv_rtn_m_s: b.dv_local.to_array(),
-                dv_eci_m_s: b.dv_inertial.to_array(),
-                magnitude_m_s: b.magnitude(),
+            .map(|b| {
+                Ok(BurnJson {
+                    revolution: b.revolution,
+                    index: b.index,
+                    longitude_deg: b.longitude * DEG,
+                    t_s: b.t,
+                    epoch_utc: utc(b.t)?,
+                    dv_rtn_m_s: b.dv_local.to_array(),
+                    dv_eci_m_s: b.dv_inertial.to_array(),
+                    magnitude_m_s: b.magnitude(),
+                })
             })
-            .collect(),
+            .collect::<nsel_core::Result<_>>()?,
         final_error: FinalErrorJson {
             a_m: err.a,
             e: err.e,

@@ -2,6 +2,7 @@ use std::io::Read;
 use std::ops::ControlFlow;
 use std::path::{Path, PathBuf};
 
+use nsel_ccsds::Epoch;
 use nsel_core::plan::examples::paper_example;
 use nsel_core::plan::{
     Plan, PlanConfig, RevolutionReport, SolverKind, Strategy, TargetElements, plan, plan_observed,
@@ -9,7 +10,10 @@ use nsel_core::plan::{
 use nsel_core::{CartesianState, ClassicalElements, MU_EARTH, Num};
 
 use crate::ScenarioError;
-use crate::file::{ChangeTable, InitialTable, PlanTable, ScenarioFile, TargetTable};
+use crate::file::{
+    ChangeTable, InitialTable, PlanTable, ScenarioFile, SpacecraftTable, TargetTable,
+};
+use crate::spacecraft::Spacecraft;
 
 /// The deputy's state at the start of the plan, as given in the scenario.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -25,6 +29,14 @@ pub enum Initial {
 pub struct Scenario {
     /// Optional name.
     pub name: Option<String>,
+    /// The epoch of the plan's start (t = 0), if the scenario has one: needed for OPM and OEM
+    /// output, where every burn carries its epoch.
+    #[serde(with = "crate::epoch_serde")]
+    pub epoch: Option<Epoch>,
+    /// The spacecraft: names, mass, thrusters, solar-pressure properties.
+    pub spacecraft: Spacecraft,
+    /// Burns below this magnitude are left out of written OPMs, m/s (default 1e-6).
+    pub min_burn_m_s: f64,
     /// Where the deputy starts.
     pub initial: Initial,
     /// The controlled target elements.
@@ -34,6 +46,10 @@ pub struct Scenario {
 }
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
+
+/// Burns below this magnitude (m/s) are left out of written OPMs unless `[plan] min_burn_m_s` says
+/// otherwise.
+pub const DEFAULT_MIN_BURN_M_S: f64 = 1e-6;
 
 /// Largest scenario file read, bytes (1 MiB: a scenario is a few hundred bytes).
 pub const MAX_SCENARIO_BYTES: u64 = 1 << 20;
@@ -108,6 +124,9 @@ impl Scenario {
         let s = paper_example(k)?;
         Ok(Self {
             name: Some(format!("paper-example-{k}")),
+            epoch: None,
+            spacecraft: Spacecraft::default(),
+            min_burn_m_s: DEFAULT_MIN_BURN_M_S,
             initial: Initial::Classical(s.initial),
             target: s.target_elements()?,
             config: PlanConfig::new(s.burn_spacing, s.revolutions),
@@ -211,21 +230,69 @@ impl Builder {
     }
 
     fn build(&self, file: ScenarioFile) -> Result<Scenario, ScenarioError> {
-        let mu = match file.mu_km3_s2 {
-            None => MU_EARTH,
-            Some(m) => {
+        let mut epoch = match &file.epoch {
+            None => None,
+            Some(text) => {
+                Some(Epoch::parse(text).map_err(|e| self.value_error("epoch", e.to_string()))?)
+            }
+        };
+        let scenario_mu = match file.mu_km3_s2 {
+            None => None,
+            Some(m) => Some(
                 self.ranged(
                     "mu_km3_s2",
                     Some(m),
                     |x| x > 0.0 && (x * 1e9).is_finite(),
                     "must be > 0 and below 1e299",
-                )? * 1e9
-            }
+                )? * 1e9,
+            ),
         };
         let initial_table = file
             .initial
             .ok_or_else(|| self.key_error("initial", "missing table [initial]"))?;
-        let initial = self.initial(&initial_table, mu)?;
+        let mut spacecraft = self.spacecraft(file.spacecraft.as_ref())?;
+        let mut mu = scenario_mu.unwrap_or(MU_EARTH);
+        let initial = match &initial_table.opm {
+            Some(opm_path) => {
+                let opm = self.opm(&initial_table, opm_path)?;
+                if let Some(gm) = opm.gm_m3_s2 {
+                    if scenario_mu.is_some_and(|m| (m - gm).abs() > 1e-12 * gm) {
+                        return Err(self.key_error(
+                            "mu_km3_s2",
+                            format!(
+                                "differs from the OPM's GM = {} km^3/s^2: give one of the two",
+                                gm * 1e-9
+                            ),
+                        ));
+                    }
+                    mu = gm;
+                }
+                match epoch {
+                    Some(e) if e.seconds_since(opm.epoch).abs() > 1e-6 => {
+                        return Err(self.key_error(
+                            "epoch",
+                            format!(
+                                "{} differs from the OPM's EPOCH {}: give one of the two",
+                                e.format_utc(),
+                                opm.epoch.format_utc()
+                            ),
+                        ));
+                    }
+                    _ => epoch = Some(opm.epoch),
+                }
+                spacecraft.fill_from_opm(&opm);
+                let (r, v) = opm.state_eme2000();
+                let state = CartesianState {
+                    r: r.into(),
+                    v: v.into(),
+                };
+                state
+                    .to_nonsingular(mu)
+                    .map_err(|e| self.value_error("initial.opm", e.to_string()))?;
+                Initial::Cartesian(state)
+            }
+            None => self.initial(&initial_table, mu)?,
+        };
         let initial_classical = match initial {
             Initial::Classical(c) => c,
             Initial::Cartesian(s) => s
@@ -246,11 +313,87 @@ impl Builder {
             .plan
             .ok_or_else(|| self.key_error("plan", "missing table [plan]"))?;
         let config = self.plan(&plan, mu)?;
+        let min_burn_m_s = match plan.min_burn_m_s {
+            None => DEFAULT_MIN_BURN_M_S,
+            some => self.ranged("plan.min_burn_m_s", some, |x| x >= 0.0, "must be >= 0")?,
+        };
         Ok(Scenario {
             name: file.name,
+            epoch,
+            spacecraft,
+            min_burn_m_s,
             initial,
             target,
             config,
+        })
+    }
+
+    /// The OPM of `[initial] opm`, its path relative to the scenario file.
+    fn opm(&self, table: &InitialTable, opm_path: &str) -> Result<nsel_ccsds::Opm, ScenarioError> {
+        let other = [
+            table.a_km,
+            table.e,
+            table.i_deg,
+            table.raan_deg,
+            table.argp_deg,
+            table.f_deg,
+        ]
+        .iter()
+        .any(Option::is_some)
+            || table.r_km.is_some()
+            || table.v_km_s.is_some();
+        if other {
+            return Err(self.key_error(
+                "initial.opm",
+                "give the OPM alone: not with classical elements or r_km/v_km_s",
+            ));
+        }
+        let path = self
+            .path
+            .parent()
+            .map_or_else(|| PathBuf::from(opm_path), |dir| dir.join(opm_path));
+        nsel_ccsds::read_opm_file(&path).map_err(|e| match e {
+            nsel_ccsds::Error::Io {
+                message, not_found, ..
+            } => ScenarioError::Io {
+                path: path.clone(),
+                message,
+                not_found,
+            },
+            other => self.value_error("initial.opm", other.to_string()),
+        })
+    }
+
+    /// The `[spacecraft]` table; each value, when given, in its range.
+    fn spacecraft(&self, t: Option<&SpacecraftTable>) -> Result<Spacecraft, ScenarioError> {
+        let Some(t) = t else {
+            return Ok(Spacecraft::default());
+        };
+        let positive = |key: &str, v: Option<f64>| match v {
+            None => Ok(None),
+            some => self.ranged(key, some, |x| x > 0.0, "must be > 0").map(Some),
+        };
+        let text = |key: &str, v: &Option<String>| match v {
+            Some(s) if s.trim().is_empty() || s.contains(['\n', '\r']) => {
+                Err(self.value_error(key, "must be one non-empty line"))
+            }
+            other => Ok(other.clone()),
+        };
+        Ok(Spacecraft {
+            object_name: text("spacecraft.object_name", &t.object_name)?,
+            object_id: text("spacecraft.object_id", &t.object_id)?,
+            mass_kg: positive("spacecraft.mass_kg", t.mass_kg)?,
+            isp_s: positive("spacecraft.isp_s", t.isp_s)?,
+            srp_area_m2: match t.srp_area_m2 {
+                None => None,
+                some => Some(self.ranged(
+                    "spacecraft.srp_area_m2",
+                    some,
+                    |x| x >= 0.0,
+                    "must be >= 0",
+                )?),
+            },
+            cr: positive("spacecraft.cr", t.cr)?,
         })
     }
 

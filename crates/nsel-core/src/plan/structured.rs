@@ -94,6 +94,9 @@ const STEP_FRACTION: f64 = 0.99;
 const NEAR_CONVERGED: f64 = 10.0;
 /// Iterative-refinement passes of each interior-point Newton solve.
 const REFINEMENTS: usize = 4;
+/// Largest primal residual (equilibrated rows, de' of unit max-norm) with which a stalled
+/// interior-point end game is accepted for [`polish`] to finish.
+const POLISHABLE: f64 = 1e-6;
 /// Burns within this many dual tolerances of `||B_j^T p|| = 1` are on the optimal face.
 const FACE: f64 = 100.0;
 /// Members whose weight `t_j` exceeds this fraction of the cost count as active (for the ladders
@@ -199,13 +202,55 @@ pub fn solve_structured(
     if set.insert(search.b, grid, &face) > 0 {
         restricted = search.converge(&mut set, grid, fine)?;
     }
-    let v = set.primal(&restricted);
+    let v = polish(&set, &restricted, search.de);
     problem.finish(
         &v,
         &restricted.dual,
         SolverStatus::Solved,
         search.iterations,
     )
+}
+
+/// The scaled primal of a restricted solution with its residual `de - B_S v` removed along the
+/// active burns only: `v_A += B_A^T (B_A B_A^T)^+ r`. At a stationary point the active burns'
+/// directions are `B_j^T p`, so the cost changes by `p . r`, to first order exactly the amount that
+/// the residual kept the primal cost below the dual bound `p . de`: the certificate stays tight.
+/// (The projection in [`ImpulseProblem::finish`] spreads a correction over every burn, inactive ones
+/// included, and would cost a first-order gap.) The interior-point tolerances leave a residual
+/// near 1e-12; only a stalled end game leaves more.
+fn polish(set: &WorkingSet, restricted: &Restricted, de: &Vector5<f64>) -> Vec<f64> {
+    let mut v = set.primal(restricted);
+    let members = set.solved(restricted);
+    let cost: f64 = restricted.x.iter().map(|x| x[0]).sum();
+    let mut r = *de;
+    let mut gram_active = [0.0; 15];
+    let mut active = Vec::new();
+    for (m, x) in members.iter().zip(&restricted.x) {
+        let Some(j) = m.burn else { continue };
+        r -= m.block * tail(x);
+        if x[0] > ACTIVE_WEIGHT * cost {
+            for (g, mg) in gram_active.iter_mut().zip(&m.gram) {
+                *g += mg;
+            }
+            active.push((j, m));
+        }
+    }
+    let eigen = SymmetricEigen::new(unpack(&gram_active));
+    let top = eigen.eigenvalues.amax();
+    let mut w = Vector5::zeros();
+    for (k, &l) in eigen.eigenvalues.iter().enumerate() {
+        if l > SPAN_RATIO * top {
+            let u = eigen.eigenvectors.column(k);
+            w += u * (u.dot(&r) / l);
+        }
+    }
+    for (j, m) in active {
+        let dv = m.block.tr_mul(&w);
+        for (x, d) in v[3 * j..3 * j + 3].iter_mut().zip(dv.iter()) {
+            *x += d;
+        }
+    }
+    v
 }
 
 /// A warm-start dual in the caller's units, converted to the equilibrated rows
@@ -363,8 +408,18 @@ impl<'a> Search<'a> {
             }
             self.rounds += 1;
             let restriction = set.restriction(self.de);
-            let mut ipm = Ipm::new(&restriction)?;
-            ipm.run(&restriction, tol)?;
+            let solved =
+                Ipm::new(&restriction).and_then(|mut ipm| ipm.run(&restriction, tol).map(|()| ipm));
+            let ipm = match solved {
+                Ok(ipm) => ipm,
+                // A small working set can be numerically awkward (nearly parallel members, a
+                // barely spanning set): fall back on every burn of the grid, which the method
+                // handles at O(N) per iteration. Only a failure on the whole grid is final.
+                Err(_) if set.insert(self.b, grid, &(0..grid.len).collect::<Vec<_>>()) > 0 => {
+                    continue;
+                }
+                Err(e) => return Err(e),
+            };
             self.iterations += ipm.iterations;
             let restricted = ipm.restricted();
             score_burns(self.b, grid, &restricted.dual, &mut self.scores);
@@ -722,7 +777,7 @@ impl Ipm {
     /// `x_j = (||v_j|| + delta, v_j)` with `delta` the largest `||v_j||`, and p = 0 (`s_j = e`).
     fn new(r: &Restriction) -> Result<Self> {
         let (members, de) = (r.members, &r.de);
-        let q = cholesky(regularize(unpack(&gram(members)), &r.null))?.solve(de);
+        let q = normal_factor(regularize(unpack(&gram(members)), &r.null))?.solve(de);
         let v: Vec<Vector3<f64>> = members.iter().map(|m| m.block.tr_mul(&q)).collect();
         let delta = v
             .iter()
@@ -756,7 +811,7 @@ impl Ipm {
         loop {
             let gap: f64 = self.cones.iter().map(|c| c.x.dot(&c.s)).sum();
             let cost: f64 = self.cones.iter().map(|c| c.x[0]).sum();
-            if self.converged(r, tol, gap / cost, 1.0) {
+            if self.converged(r, gap / cost, tol.gap, tol.feas) {
                 return Ok(());
             }
             if self.iterations >= tol.max_iter {
@@ -766,7 +821,11 @@ impl Ipm {
             }
             self.iterations += 1;
             if let Err(e) = self.step(r, tol.feas, gap) {
-                return if self.converged(r, tol, gap / cost, NEAR_CONVERGED) {
+                // The end game of a near-degenerate optimum can stall on an ill-conditioned
+                // normal matrix with the gap closed but a small primal residual left: the
+                // polish of the active burns (see `polish`) removes such a residual.
+                let limit = POLISHABLE.max(NEAR_CONVERGED * tol.feas);
+                return if self.converged(r, gap / cost, NEAR_CONVERGED * tol.gap, limit) {
                     Ok(())
                 } else {
                     Err(e)
@@ -775,17 +834,17 @@ impl Ipm {
         }
     }
 
-    /// Whether the relative gap and the residual are within `factor` times `tol`; the residual,
-    /// updated with each step, is recomputed before it is trusted.
+    /// Whether the relative gap is within `gap_limit` and the residual within `residual_limit`;
+    /// the residual, updated with each step, is recomputed before it is trusted.
     fn converged(
         &mut self,
         r: &Restriction,
-        tol: Tolerance,
         relative_gap: f64,
-        factor: f64,
+        gap_limit: f64,
+        residual_limit: f64,
     ) -> bool {
-        let within = |r: &Vector5<f64>| r.amax() <= factor * tol.feas;
-        if !(relative_gap <= factor * tol.gap && within(&self.residual)) {
+        let within = |r: &Vector5<f64>| r.amax() <= residual_limit;
+        if !(relative_gap <= gap_limit && within(&self.residual)) {
             return false;
         }
         self.residual = residual(r.members, &self.cones, &r.de);
@@ -806,6 +865,19 @@ impl Ipm {
             tol_feas,
         );
         let alpha = (STEP_FRACTION * max_step(&self.cones)).min(1.0);
+        // Deep in an ill-conditioned end game a direction can overflow; keep the iterate then.
+        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+        let usable = alpha > 0.0
+            && finite(dp.as_slice())
+            && self
+                .cones
+                .iter()
+                .all(|c| finite(c.dx.as_slice()) && finite(c.ds.as_slice()));
+        if !usable {
+            return Err(Error::Solver {
+                status: SolverStatus::NumericalError,
+            });
+        }
         for c in &mut self.cones {
             c.x += c.dx * alpha;
             c.s += c.ds * alpha;
@@ -851,7 +923,7 @@ fn scale(
         c.lambda = c.w.apply(&c.s);
         c.w.add_normal_term(m, &mut normal);
     }
-    cholesky(regularize(unpack(&normal), null))
+    normal_factor(regularize(unpack(&normal), null))
 }
 
 /// The affine-scaling (predictor) direction, `lambda o (W ds + W^-1 dx) = -lambda o lambda`: then
@@ -977,6 +1049,28 @@ fn unpack(packed: &[f64; 15]) -> Matrix5<f64> {
         m[(k, i)] = v;
     }
     m
+}
+
+/// Diagonal shifts, relative to the largest diagonal entry, tried in turn when a normal matrix is
+/// not numerically positive definite.
+const STATIC_REGULARIZATION: [f64; 4] = [1e-14, 1e-12, 1e-10, 1e-8];
+
+/// Cholesky factor of a normal matrix of the interior-point method. Near the optimum the scaling
+/// makes it ill-conditioned (condition numbers past 1e16 on near-degenerate optima), and round-off
+/// can leave it just short of positive definite; then the smallest diagonal shift of
+/// [`STATIC_REGULARIZATION`] that factors is added, as Clarabel's static regularisation does. The
+/// iterative refinement of [`correct`] removes the shift's error from the Newton direction.
+fn normal_factor(m: Matrix5<f64>) -> Result<Cholesky<f64, Const<5>>> {
+    if let Some(c) = Cholesky::new(m) {
+        return Ok(c);
+    }
+    let top = m.diagonal().amax();
+    STATIC_REGULARIZATION
+        .iter()
+        .find_map(|&k| Cholesky::new(m + Matrix5::identity() * (k * top)))
+        .ok_or(Error::Solver {
+            status: SolverStatus::NumericalError,
+        })
 }
 
 /// Cholesky factor of a symmetric positive definite matrix.
