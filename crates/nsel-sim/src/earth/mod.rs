@@ -1,0 +1,125 @@
+//! Earth orientation: EME2000 to the Earth-fixed frame, and the sub-satellite point.
+//!
+//! The chain is, for a vector `r` in EME2000,
+//! `r_ef = R3(GAST) N P B^T r`, where
+//! * `B` is the frame bias GCRS -> EME2000 (IERS 2010 Eq 5.21), so `B^T` takes EME2000 to the GCRS;
+//! * `N P` (with the bias folded in) is the IAU 2006 Fukushima-Williams bias-precession matrix with
+//!   IAU 2000B nutation added to psi and epsilon (IERS 2010 Eqs 5.39-5.40), GCRS -> true of date;
+//! * `GAST = GMST06 + equation of the equinoxes` (IERS 2010 Eqs 5.15, 5.32, 5.33), with UT1 from TT
+//!   through the two offsets of [`EarthOrientation`].
+//!
+//! Neglected: polar motion (x_p, y_p, up to about 0.5 arcsec, IERS 2010 Eq 5.3). It tilts the
+//! Earth-fixed axes by less than 2.5e-6 rad, which moves the sub-satellite point by less than 1e-4
+//! deg and changes the geopotential acceleration at GEO by less than 2e-11 m/s^2 (J2's 8e-6 m/s^2
+//! times the tilt): under 15 m after 14 days even if it all accumulated as 1/2 a t^2, and in fact
+//! mostly periodic. Also neglected: the TIO locator s' (under 0.1 mas per century) and the
+//! IAU 2000A terms beyond 2000B (1 mas, 0.2 m at GEO).
+
+mod nutation_table;
+
+pub mod nutation;
+pub mod precession;
+pub mod rotations;
+pub mod sidereal;
+
+use nalgebra::{Matrix3, Vector3};
+
+use crate::time::{centuries_tt, ut1_days};
+use crate::{Error, Result};
+
+/// TAI - UTC in force since 2017-01-01 (IERS Bulletin C), s. There is no leap second announced up
+/// to the date of this crate; pass the right value for other epochs.
+pub const TAI_MINUS_UTC_2017_S: f64 = 37.0;
+
+/// Earth-orientation settings: the two time offsets that give UT1 from TT.
+///
+/// UT1 = UTC + `ut1_minus_utc_s`, UTC = TT - 32.184 s - `tai_minus_utc_s`.
+/// The default is UT1 = UTC and TAI - UTC = 37 s (valid from 2017-01-01).
+/// One second of UT1 error turns the Earth-fixed frame by 7.3e-5 rad, 3 km at GEO.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EarthOrientation {
+    ut1_minus_utc_s: f64,
+    tai_minus_utc_s: f64,
+}
+
+impl Default for EarthOrientation {
+    fn default() -> Self {
+        Self {
+            ut1_minus_utc_s: 0.0,
+            tai_minus_utc_s: TAI_MINUS_UTC_2017_S,
+        }
+    }
+}
+
+/// Geocentric sub-satellite point.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SubSatellitePoint {
+    /// East longitude in (-pi, pi], rad.
+    pub longitude: f64,
+    /// Geocentric latitude in [-pi/2, pi/2], rad (the angle of r above the Earth-fixed equator).
+    pub latitude: f64,
+}
+
+impl EarthOrientation {
+    /// Builds the settings from UT1 - UTC (|value| < 0.9 s by the definition of UTC) and TAI - UTC
+    /// (0 to 100 s).
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] outside those ranges or for non-finite values.
+    pub fn new(ut1_minus_utc_s: f64, tai_minus_utc_s: f64) -> Result<Self> {
+        if !ut1_minus_utc_s.is_finite() || ut1_minus_utc_s.abs() >= 0.9 {
+            return Err(Error::InvalidParameter {
+                name: "ut1_minus_utc_s",
+                value: ut1_minus_utc_s,
+                reason: "|UT1 - UTC| must be below 0.9 s",
+            });
+        }
+        if !(0.0..=100.0).contains(&tai_minus_utc_s) {
+            return Err(Error::InvalidParameter {
+                name: "tai_minus_utc_s",
+                value: tai_minus_utc_s,
+                reason: "TAI - UTC must be within 0 to 100 s",
+            });
+        }
+        Ok(Self {
+            ut1_minus_utc_s,
+            tai_minus_utc_s,
+        })
+    }
+
+    /// UT1 days since J2000.0 at `t_tt_j2000_s` (s of TT since J2000).
+    pub fn ut1_days(&self, t_tt_j2000_s: f64) -> f64 {
+        ut1_days(t_tt_j2000_s, self.ut1_minus_utc_s, self.tai_minus_utc_s)
+    }
+
+    /// The matrix from EME2000 to the true equator and equinox of date, `N P B^T`
+    /// (IERS 2010 Eqs 5.21, 5.39, 5.40), and the Greenwich apparent sidereal time (rad).
+    pub fn precession_nutation(&self, t_tt_j2000_s: f64) -> (Matrix3<f64>, f64) {
+        let t = centuries_tt(t_tt_j2000_s);
+        let (gamma, phi, psi) = precession::fukushima_williams(t);
+        let eps_a = precession::mean_obliquity(t);
+        let (dpsi, deps) = nutation::nutation_iau2000b(t);
+        let npb = precession::fukushima_williams_matrix(gamma, phi, psi + dpsi, eps_a + deps);
+        let omega = nutation::delaunay_arguments(t)[4];
+        let gast = sidereal::gmst06(self.ut1_days(t_tt_j2000_s), t)
+            + sidereal::equation_of_equinoxes(dpsi, eps_a, omega);
+        (npb * precession::frame_bias().transpose(), gast)
+    }
+
+    /// The rotation from EME2000 to the Earth-fixed frame (pseudo-ITRF: polar motion neglected),
+    /// `R3(GAST) N P B^T`, at `t_tt_j2000_s` (s of TT since J2000).
+    pub fn eme2000_to_earth_fixed(&self, t_tt_j2000_s: f64) -> Matrix3<f64> {
+        let (npb, gast) = self.precession_nutation(t_tt_j2000_s);
+        rotations::r3(gast) * npb
+    }
+
+    /// Geocentric sub-satellite longitude and latitude of the EME2000 position `r` (m) at
+    /// `t_tt_j2000_s`.
+    pub fn sub_satellite_point(&self, t_tt_j2000_s: f64, r: &Vector3<f64>) -> SubSatellitePoint {
+        let ef = self.eme2000_to_earth_fixed(t_tt_j2000_s) * r;
+        SubSatellitePoint {
+            longitude: ef.y.atan2(ef.x),
+            latitude: ef.z.atan2(ef.x.hypot(ef.y)),
+        }
+    }
+}

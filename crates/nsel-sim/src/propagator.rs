@@ -1,0 +1,442 @@
+//! The perturbed propagator: force models, the central attraction added last, DOP853, events and
+//! step handlers.
+
+use core::f64::consts::{PI, TAU};
+
+use nalgebra::{SVector, Vector3};
+use nsel_core::CartesianState;
+
+use crate::constants::MU_EARTH;
+use crate::earth::{EarthOrientation, SubSatellitePoint};
+use crate::events::find_crossing;
+use crate::forces::{ForceModel, Geopotential, GravityField, SolarRadiationPressure, ThirdBody};
+use crate::integrator::{DenseStep, Dop853, Ode, Settings};
+use crate::{Error, Result};
+
+/// The state vector of the integration: (r, v) in EME2000, m and m/s.
+pub type State = SVector<f64, 6>;
+
+fn to_vector(s: &CartesianState) -> State {
+    State::from_iterator(s.r.iter().chain(s.v.iter()).copied())
+}
+
+fn to_state(y: &State) -> CartesianState {
+    CartesianState {
+        r: y.fixed_rows::<3>(0).into_owned(),
+        v: y.fixed_rows::<3>(3).into_owned(),
+    }
+}
+
+/// One accepted step as a step handler sees it: absolute times (s of TT since J2000) and
+/// interpolated states. The last step of a coast is cut at the coast's end (the stop time or the
+/// event), so the steps handed over tile the coast exactly.
+#[derive(Debug, Clone, Copy)]
+pub struct StepInterpolator<'a> {
+    t_ref: f64,
+    step: &'a DenseStep<6>,
+    t_end: f64,
+}
+
+impl StepInterpolator<'_> {
+    /// Start of the step, s of TT since J2000.
+    pub fn t_start(&self) -> f64 {
+        self.t_ref + self.step.t0
+    }
+
+    /// End of the step, s of TT since J2000.
+    pub fn t_end(&self) -> f64 {
+        self.t_end
+    }
+
+    /// The interpolated EME2000 state at `t_tt_j2000_s`, which should lie in the step.
+    pub fn state_at(&self, t_tt_j2000_s: f64) -> CartesianState {
+        to_state(&self.step.interpolate(t_tt_j2000_s - self.t_ref))
+    }
+}
+
+/// Receives each accepted step of a coast (Orekit's `OrekitStepHandler` idea).
+pub trait StepHandler {
+    /// Called once per accepted step, in time order.
+    fn handle_step(&mut self, step: &StepInterpolator<'_>);
+}
+
+/// A handler that ignores the steps.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct NoHandler;
+
+impl StepHandler for NoHandler {
+    fn handle_step(&mut self, _step: &StepInterpolator<'_>) {}
+}
+
+/// One sample of a trajectory.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sample {
+    /// Time, s of TT since J2000.
+    pub t_tt_j2000_s: f64,
+    /// EME2000 state.
+    pub state: CartesianState,
+}
+
+/// A step handler that samples the dense output on a fixed grid `t_first + k dt`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sampler {
+    next: f64,
+    dt: f64,
+    /// The samples so far.
+    pub samples: Vec<Sample>,
+}
+
+impl Sampler {
+    /// Samples every `dt_s` seconds from `t_first_tt_j2000_s` on.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] unless `dt_s` is positive and finite.
+    pub fn new(t_first_tt_j2000_s: f64, dt_s: f64) -> Result<Self> {
+        if !(dt_s > 0.0 && dt_s.is_finite()) {
+            return Err(Error::InvalidParameter {
+                name: "step_s",
+                value: dt_s,
+                reason: "must be positive and finite",
+            });
+        }
+        Ok(Self {
+            next: t_first_tt_j2000_s,
+            dt: dt_s,
+            samples: Vec::new(),
+        })
+    }
+}
+
+impl StepHandler for Sampler {
+    fn handle_step(&mut self, step: &StepInterpolator<'_>) {
+        // A sample within 1 us of the end belongs to this step, not to the next one.
+        while self.next <= step.t_end() + 1e-6 {
+            let t = self.next.min(step.t_end());
+            self.samples.push(Sample {
+                t_tt_j2000_s: t,
+                state: step.state_at(t),
+            });
+            self.next += self.dt;
+        }
+    }
+}
+
+/// The spacecraft properties that solar radiation pressure needs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Spacecraft {
+    /// Mass, kg.
+    pub mass_kg: f64,
+    /// Cross-section lit by the Sun, m^2.
+    pub srp_area_m2: f64,
+    /// Radiation-pressure coefficient (1 absorbing, 2 mirror).
+    pub cr: f64,
+}
+
+/// Which forces to include (the scenario `[dynamics]` table, in code).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ForceSelection {
+    /// Geopotential degree and order (None: no non-central gravity).
+    pub gravity: Option<(usize, usize)>,
+    /// Sun point mass.
+    pub sun: bool,
+    /// Moon point mass.
+    pub moon: bool,
+    /// Solar radiation pressure with this spacecraft.
+    pub srp: Option<Spacecraft>,
+}
+
+/// The perturbed dynamics: `a = sum of force models - mu r/|r|^3`, the central term added last.
+struct Dynamics<'a> {
+    forces: &'a [Box<dyn ForceModel>],
+    mu: f64,
+    t_ref: f64,
+}
+
+impl Ode<6> for Dynamics<'_> {
+    fn derivative(&self, t: f64, y: &State) -> State {
+        let r = y.fixed_rows::<3>(0).into_owned();
+        let v = y.fixed_rows::<3>(3).into_owned();
+        let a = acceleration(self.forces, self.mu, self.t_ref + t, &r, &v);
+        State::new(v.x, v.y, v.z, a.x, a.y, a.z)
+    }
+}
+
+fn acceleration(
+    forces: &[Box<dyn ForceModel>],
+    mu: f64,
+    t: f64,
+    r: &Vector3<f64>,
+    v: &Vector3<f64>,
+) -> Vector3<f64> {
+    let perturbation: Vector3<f64> = forces.iter().map(|f| f.acceleration(t, r, v)).sum();
+    let r2 = r.norm_squared();
+    perturbation - mu / (r2 * r2.sqrt()) * r
+}
+
+/// The perturbed propagator.
+pub struct Perturbed {
+    forces: Vec<Box<dyn ForceModel>>,
+    mu: f64,
+    settings: Settings,
+    orientation: EarthOrientation,
+    max_coast_s: f64,
+}
+
+impl core::fmt::Debug for Perturbed {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("Perturbed")
+            .field("forces", &self.forces.len())
+            .field("mu", &self.mu)
+            .field("settings", &self.settings)
+            .field("orientation", &self.orientation)
+            .field("max_coast_s", &self.max_coast_s)
+            .finish()
+    }
+}
+
+impl Perturbed {
+    /// Two-body motion with GM `mu` (m^3/s^2) and no perturbation yet; add forces with
+    /// [`Perturbed::with_force`]. `orientation` is used by the sub-satellite point.
+    /// A longitude coast gives up after 30 days.
+    ///
+    /// # Errors
+    /// Invalid settings or a non-positive `mu`.
+    pub fn new(mu: f64, settings: Settings, orientation: EarthOrientation) -> Result<Self> {
+        settings.validate()?;
+        if !(mu > 0.0 && mu.is_finite()) {
+            return Err(Error::InvalidParameter {
+                name: "mu",
+                value: mu,
+                reason: "must be positive and finite",
+            });
+        }
+        Ok(Self {
+            forces: Vec::new(),
+            mu,
+            settings,
+            orientation,
+            max_coast_s: 30.0 * 86_400.0,
+        })
+    }
+
+    /// The GEO model of a [`ForceSelection`]: EIGEN-6S gravity, the Sun and the Moon of
+    /// Montenbruck & Gill, cannonball pressure, with GM = [`MU_EARTH`] and default settings.
+    ///
+    /// # Errors
+    /// A degree beyond the embedded field or invalid spacecraft data.
+    pub fn from_selection(
+        selection: &ForceSelection,
+        orientation: EarthOrientation,
+    ) -> Result<Self> {
+        let mut p = Self::new(MU_EARTH, Settings::default(), orientation)?;
+        if let Some((n, m)) = selection.gravity {
+            let field = GravityField::eigen_6s()?;
+            p = p.with_force(Geopotential::new(&field, n, m, orientation)?);
+        }
+        if selection.sun {
+            p = p.with_force(ThirdBody::sun());
+        }
+        if selection.moon {
+            p = p.with_force(ThirdBody::moon());
+        }
+        if let Some(sc) = selection.srp {
+            p = p.with_force(SolarRadiationPressure::new(
+                sc.mass_kg,
+                sc.srp_area_m2,
+                sc.cr,
+            )?);
+        }
+        Ok(p)
+    }
+
+    /// Adds a force model.
+    pub fn with_force(mut self, force: impl ForceModel + 'static) -> Self {
+        self.forces.push(Box::new(force));
+        self
+    }
+
+    /// Sets the longest coast that [`Perturbed::coast_to_true_longitude`] tries, s.
+    pub fn with_max_coast(mut self, max_coast_s: f64) -> Self {
+        self.max_coast_s = max_coast_s;
+        self
+    }
+
+    /// The total acceleration (perturbations, then the central term), m/s^2, EME2000.
+    pub fn acceleration(
+        &self,
+        t_tt_j2000_s: f64,
+        r: &Vector3<f64>,
+        v: &Vector3<f64>,
+    ) -> Vector3<f64> {
+        acceleration(&self.forces, self.mu, t_tt_j2000_s, r, v)
+    }
+
+    /// Geocentric sub-satellite longitude and latitude of `r` (EME2000, m) at `t_tt_j2000_s`.
+    pub fn sub_satellite_point(&self, t_tt_j2000_s: f64, r: &Vector3<f64>) -> SubSatellitePoint {
+        self.orientation.sub_satellite_point(t_tt_j2000_s, r)
+    }
+
+    /// Coasts `state` from `t0_tt_j2000_s` for `dt_s` >= 0 seconds, stopping exactly at the end, and
+    /// hands every step to `handler`. Returns the final state.
+    ///
+    /// # Errors
+    /// Invalid input or an integration failure.
+    pub fn coast(
+        &self,
+        state: &CartesianState,
+        t0_tt_j2000_s: f64,
+        dt_s: f64,
+        handler: &mut dyn StepHandler,
+    ) -> Result<CartesianState> {
+        if !(dt_s >= 0.0 && dt_s.is_finite()) {
+            return Err(Error::InvalidParameter {
+                name: "dt_s",
+                value: dt_s,
+                reason: "must be non-negative and finite",
+            });
+        }
+        state.validate()?;
+        if dt_s == 0.0 {
+            return Ok(*state);
+        }
+        let ode = Dynamics {
+            forces: &self.forces,
+            mu: self.mu,
+            t_ref: t0_tt_j2000_s,
+        };
+        let mut solver = Dop853::new(&ode, 0.0, to_vector(state), self.settings)?;
+        while solver.t() < dt_s {
+            let step = solver.step(dt_s)?;
+            handler.handle_step(&StepInterpolator {
+                t_ref: t0_tt_j2000_s,
+                step: &step,
+                t_end: t0_tt_j2000_s + step.t1(),
+            });
+        }
+        Ok(to_state(solver.y()))
+    }
+
+    /// Coasts `state` from `t0_tt_j2000_s` until its osculating true longitude
+    /// (lambda = f + argp + raan, as in [`nsel_core::NonsingularElements`]) reaches
+    /// `lambda_target` (rad, unwrapped), and stops exactly there (root finding on the dense
+    /// output, to 1 us). `lambda_start` is the unwrapped value of the state's own true longitude;
+    /// it fixes the branch, and the 2 pi wraps are counted along the way. Returns the time
+    /// (s of TT since J2000) and the state at the event.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] if `lambda_start` is not the state's longitude (mod 2 pi, to
+    /// 1e-6 rad) or the target is behind it; [`Error::EventNotFound`] past the coast limit; element
+    /// conversion or integration failures.
+    pub fn coast_to_true_longitude(
+        &self,
+        state: &CartesianState,
+        t0_tt_j2000_s: f64,
+        lambda_start: f64,
+        lambda_target: f64,
+        handler: &mut dyn StepHandler,
+    ) -> Result<(f64, CartesianState)> {
+        let elements = state.to_nonsingular(self.mu)?;
+        let mismatch = wrap_pi(elements.lambda - lambda_start);
+        if mismatch.is_nan() || mismatch.abs() >= 1e-6 {
+            return Err(Error::InvalidParameter {
+                name: "lambda_start",
+                value: lambda_start,
+                reason: "must equal the state's true longitude modulo 2 pi",
+            });
+        }
+        if lambda_target.is_nan() || lambda_target < lambda_start {
+            return Err(Error::InvalidParameter {
+                name: "lambda_target",
+                value: lambda_target,
+                reason: "must not be behind lambda_start",
+            });
+        }
+        if lambda_target == lambda_start {
+            return Ok((t0_tt_j2000_s, *state));
+        }
+        // Keep every step under an eighth of an orbit so the unwrapping below is unambiguous.
+        let period = TAU * (elements.a.powi(3) / self.mu).sqrt();
+        let settings = Settings {
+            h_max: self.settings.h_max.min(period / 8.0),
+            ..self.settings
+        };
+        let ode = Dynamics {
+            forces: &self.forces,
+            mu: self.mu,
+            t_ref: t0_tt_j2000_s,
+        };
+        let mu = self.mu;
+        let true_longitude =
+            |y: &State| -> Result<f64> { Ok(to_state(y).to_nonsingular(mu)?.lambda) };
+        let mut solver = Dop853::new(&ode, 0.0, to_vector(state), settings)?;
+        // Unwrapped longitude at the start of the current step, and its wrapped value.
+        let mut lam_u = lambda_start;
+        let mut lam_w = elements.lambda;
+        while solver.t() < self.max_coast_s {
+            let step = solver.step(self.max_coast_s)?;
+            let lam_w_end = true_longitude(&to_vector(&to_state(solver.y())))?;
+            let lam_u_end = lam_u + wrap_pi(lam_w_end - lam_w);
+            if lam_u_end >= lambda_target {
+                let (base_u, base_w) = (lam_u, lam_w);
+                let g = |_t: f64, y: &State| match true_longitude(y) {
+                    Ok(l) => base_u + wrap_pi(l - base_w) - lambda_target,
+                    Err(_) => f64::NAN,
+                };
+                let t_event = find_crossing(
+                    &step,
+                    &g,
+                    (step.t0, lam_u - lambda_target),
+                    (step.t1(), lam_u_end - lambda_target),
+                );
+                handler.handle_step(&StepInterpolator {
+                    t_ref: t0_tt_j2000_s,
+                    step: &step,
+                    t_end: t0_tt_j2000_s + t_event,
+                });
+                return Ok((
+                    t0_tt_j2000_s + t_event,
+                    to_state(&step.interpolate(t_event)),
+                ));
+            }
+            handler.handle_step(&StepInterpolator {
+                t_ref: t0_tt_j2000_s,
+                step: &step,
+                t_end: t0_tt_j2000_s + step.t1(),
+            });
+            lam_u = lam_u_end;
+            lam_w = lam_w_end;
+        }
+        Err(Error::EventNotFound {
+            limit_s: self.max_coast_s,
+        })
+    }
+
+    /// Samples the free drift of `state` every `step_s` seconds over `duration_s`, from the dense
+    /// output (no re-integration). The first sample is the initial state.
+    ///
+    /// # Errors
+    /// As [`Perturbed::coast`] and [`Sampler::new`].
+    pub fn sample(
+        &self,
+        state: &CartesianState,
+        t0_tt_j2000_s: f64,
+        duration_s: f64,
+        step_s: f64,
+    ) -> Result<Vec<Sample>> {
+        let mut sampler = Sampler::new(t0_tt_j2000_s, step_s)?;
+        self.coast(state, t0_tt_j2000_s, duration_s, &mut sampler)?;
+        if sampler.samples.is_empty() {
+            sampler.samples.push(Sample {
+                t_tt_j2000_s: t0_tt_j2000_s,
+                state: *state,
+            });
+        }
+        Ok(sampler.samples)
+    }
+}
+
+/// `x` wrapped to (-pi, pi].
+fn wrap_pi(x: f64) -> f64 {
+    let y = (x + PI).rem_euclid(TAU) - PI;
+    if y == -PI { PI } else { y }
+}
