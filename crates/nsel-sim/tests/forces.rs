@@ -29,7 +29,11 @@ fn embedded_eigen_6s_header_and_j2() {
     assert_eq!(f.gm, 3.986_004_415e14);
     assert_eq!(f.radius, 6_378_136.46);
     // J2 = -sqrt(5) Cbar20 = 1.0826e-3 (e.g. Vallado 2013, Table D-1: 0.0010826267).
-    assert_relative_eq!(-5f64.sqrt() * f.c[2][0], 1.082_626_7e-3, max_relative = 1e-6);
+    assert_relative_eq!(
+        -5f64.sqrt() * f.c[2][0],
+        1.082_626_7e-3,
+        max_relative = 1e-6
+    );
     assert_eq!(f.c[12][12] != 0.0, true);
 }
 
@@ -44,7 +48,10 @@ fn geopotential_acceleration_is_the_gradient_of_its_potential() {
             (g.potential_earth_fixed(&(r + e)) - g.potential_earth_fixed(&(r - e))) / (2.0 * h)
         });
         let a = g.acceleration_earth_fixed(&r);
-        assert!((a - grad).norm() < 1e-8 * a.norm(), "r = {r:?}: {a:?} vs {grad:?}");
+        assert!(
+            (a - grad).norm() < 1e-8 * a.norm(),
+            "r = {r:?}: {a:?} vs {grad:?}"
+        );
     }
 }
 
@@ -59,7 +66,11 @@ fn degree_two_zonal_matches_the_closed_form_j2_acceleration() {
         let k = -1.5 * j2 * f.gm * f.radius * f.radius / rn.powi(5);
         let q = 5.0 * r.z * r.z / (rn * rn);
         let expected = k * Vector3::new(r.x * (1.0 - q), r.y * (1.0 - q), r.z * (3.0 - q));
-        assert_relative_eq!(g.acceleration_earth_fixed(&r), expected, max_relative = 1e-12);
+        assert_relative_eq!(
+            g.acceleration_earth_fixed(&r),
+            expected,
+            max_relative = 1e-12
+        );
     }
 }
 
@@ -75,7 +86,11 @@ fn sectorial_c22_matches_the_closed_form_potential() {
         let cos2 = (r.x * r.x + r.y * r.y) / (rn * rn);
         let lam = r.y.atan2(r.x);
         let n22 = (5.0f64 / 12.0).sqrt();
-        let u22 = f.gm / rn * (f.radius / rn).powi(2) * 3.0 * cos2 * n22
+        let u22 = f.gm / rn
+            * (f.radius / rn).powi(2)
+            * 3.0
+            * cos2
+            * n22
             * (f.c[2][2] * (2.0 * lam).cos() + f.s[2][2] * (2.0 * lam).sin());
         let u = g.potential_earth_fixed(&r) - g21.potential_earth_fixed(&r);
         assert_relative_eq!(u, u22, max_relative = 1e-10);
@@ -90,7 +105,11 @@ fn geopotential_rotates_through_the_earth_fixed_frame() {
     let m = eo.eme2000_to_earth_fixed(t);
     let r = Vector3::new(30_000e3, 29_000e3, 100e3);
     let a = g.acceleration(t, &r, &Vector3::zeros());
-    assert_relative_eq!(m * a, g.acceleration_earth_fixed(&(m * r)), max_relative = 1e-14);
+    assert_relative_eq!(
+        m * a,
+        g.acceleration_earth_fixed(&(m * r)),
+        max_relative = 1e-14
+    );
 }
 
 #[test]
@@ -174,13 +193,17 @@ fn srp_cannonball_magnitude_and_direction() {
     let r = 42_164e3 * sun.cross(&Vector3::z()).normalize();
     let a = srp.acceleration(t, &r, &Vector3::zeros());
     let d = r - sun;
-    let expected = SOLAR_PRESSURE_1AU * (AU / d.norm()).powi(2) * 1.3 * 30.0 / 3000.0 * d.normalize();
+    let expected =
+        SOLAR_PRESSURE_1AU * (AU / d.norm()).powi(2) * 1.3 * 30.0 / 3000.0 * d.normalize();
     assert_relative_eq!(a, expected, max_relative = 1e-14);
     // About 6e-8 m/s^2, away from the Sun.
     assert!((a.norm() - 6.1e-8).abs() < 0.3e-8);
     // In the umbra: nothing.
     let behind = -42_164e3 * sun.normalize();
-    assert_eq!(srp.acceleration(t, &behind, &Vector3::zeros()), Vector3::zeros());
+    assert_eq!(
+        srp.acceleration(t, &behind, &Vector3::zeros()),
+        Vector3::zeros()
+    );
     assert!(SolarRadiationPressure::new(0.0, 30.0, 1.3).is_err());
     assert!(SolarRadiationPressure::new(3000.0, -1.0, 1.3).is_err());
     assert!(SolarRadiationPressure::new(3000.0, 30.0, 3.0).is_err());
