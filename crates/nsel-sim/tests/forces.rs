@@ -34,7 +34,7 @@ fn embedded_eigen_6s_header_and_j2() {
         1.082_626_7e-3,
         max_relative = 1e-6
     );
-    assert_eq!(f.c[12][12] != 0.0, true);
+    assert!(f.c[12][12] != 0.0);
 }
 
 #[test]

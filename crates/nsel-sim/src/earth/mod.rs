@@ -23,9 +23,13 @@ pub mod rotations;
 pub mod sidereal;
 
 use nalgebra::{Matrix3, Vector3};
+use nsel_core::CartesianState;
 
 use crate::time::{centuries_tt, ut1_days};
 use crate::{Error, Result};
+
+/// Nominal mean angular velocity of the Earth, rad/s (IERS 2010 Table 1.1: 7.292115e-5).
+pub const EARTH_ROTATION_RATE: f64 = 7.292_115e-5;
 
 /// TAI - UTC in force since 2017-01-01 (IERS Bulletin C), s. There is no leap second announced up
 /// to the date of this crate; pass the right value for other epochs.
@@ -120,6 +124,25 @@ impl EarthOrientation {
         SubSatellitePoint {
             longitude: ef.y.atan2(ef.x),
             latitude: ef.z.atan2(ef.x.hypot(ef.y)),
+        }
+    }
+
+    /// The EME2000 state of a point fixed above the Earth-fixed equator at east `longitude` (rad)
+    /// and `radius` (m) at `t_tt_j2000_s`: `r = M^T r_ef`, `v = M^T (omega z x r_ef)`, with
+    /// M = [`EarthOrientation::eme2000_to_earth_fixed`] and omega = [`EARTH_ROTATION_RATE`]
+    /// (the rates of precession and nutation, below 1e-11 rad/s, are left out).
+    pub fn earth_fixed_equatorial_state(
+        &self,
+        t_tt_j2000_s: f64,
+        longitude: f64,
+        radius: f64,
+    ) -> CartesianState {
+        let m = self.eme2000_to_earth_fixed(t_tt_j2000_s).transpose();
+        let r_ef = radius * Vector3::new(longitude.cos(), longitude.sin(), 0.0);
+        let v_ef = EARTH_ROTATION_RATE * Vector3::new(-r_ef.y, r_ef.x, 0.0);
+        CartesianState {
+            r: m * r_ef,
+            v: m * v_ef,
         }
     }
 }
