@@ -8,7 +8,7 @@ use nsel_sim::constants::MU_EARTH;
 use nsel_sim::earth::{EARTH_ROTATION_RATE, EarthOrientation};
 use nsel_sim::propagator::{ForceSelection, Perturbed, Spacecraft};
 
-const T0: f64 = 851_990_469.184; // 2027-01-01T00:00:00 UTC as TT seconds since J2000
+const T0: f64 = 852_033_669.184; // 2027-01-01T00:00:00 UTC as TT seconds since J2000
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let eo = EarthOrientation::default();

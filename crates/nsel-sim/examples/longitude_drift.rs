@@ -10,7 +10,7 @@ use nsel_sim::earth::{EARTH_ROTATION_RATE, EarthOrientation};
 use nsel_sim::forces::GravityField;
 use nsel_sim::propagator::{ForceSelection, Perturbed};
 
-const T0: f64 = 851_990_469.184;
+const T0: f64 = 852_033_669.184;
 
 fn geostationary(eo: &EarthOrientation, lon_deg: f64) -> Result<CartesianState, nsel_sim::Error> {
     // n^2 = mu/r^3 (1 + 3/2 J2 (R/r)^2) for a circular equatorial orbit (Vallado 2013, Eq 9-41).

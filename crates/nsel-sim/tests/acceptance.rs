@@ -7,7 +7,7 @@ use nsel_sim::earth::{EARTH_ROTATION_RATE, EarthOrientation};
 use nsel_sim::forces::GravityField;
 use nsel_sim::propagator::{ForceSelection, Perturbed, Spacecraft};
 
-const T0: f64 = 851_990_469.184;
+const T0: f64 = 852_033_669.184;
 
 /// The radius of a circular equatorial orbit whose mean motion, J2 included, is the Earth's rate:
 /// n^2 = mu/r^3 (1 + 3/2 J2 (R/r)^2) (Vallado 2013, Eq 9-41 for the equatorial case).

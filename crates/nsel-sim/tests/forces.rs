@@ -101,7 +101,7 @@ fn sectorial_c22_matches_the_closed_form_potential() {
 fn geopotential_rotates_through_the_earth_fixed_frame() {
     let eo = EarthOrientation::default();
     let g = Geopotential::new(&field(), 8, 8, eo).unwrap();
-    let t = 851_990_469.184;
+    let t = 852_033_669.184;
     let m = eo.eme2000_to_earth_fixed(t);
     let r = Vector3::new(30_000e3, 29_000e3, 100e3);
     let a = g.acceleration(t, &r, &Vector3::zeros());
@@ -187,7 +187,7 @@ fn shadow_fraction_limits_and_penumbra_against_a_numerical_overlap() {
 #[test]
 fn srp_cannonball_magnitude_and_direction() {
     let srp = SolarRadiationPressure::new(3000.0, 30.0, 1.3).unwrap();
-    let t = 851_990_469.184;
+    let t = 852_033_669.184;
     let sun = SunLowPrecision.position(t);
     // A lit GEO position: perpendicular to the Sun direction.
     let r = 42_164e3 * sun.cross(&Vector3::z()).normalize();

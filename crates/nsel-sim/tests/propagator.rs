@@ -8,7 +8,7 @@ use nsel_sim::earth::EarthOrientation;
 use nsel_sim::integrator::Settings;
 use nsel_sim::propagator::{NoHandler, Perturbed, StepHandler, StepInterpolator};
 
-const T0: f64 = 851_990_469.184; // 2027-01-01T00:00:00 UTC in TT seconds since J2000
+const T0: f64 = 852_033_669.184; // 2027-01-01T00:00:00 UTC in TT seconds since J2000
 
 fn geo_like() -> CartesianState {
     // a = 42 300 km, e = 0.01, i = 3 deg: a non-trivial orbit near GEO.

@@ -19,7 +19,7 @@ DJ00 = 2451545.0
 UT1_MINUS_UTC = 0.1
 TAI_MINUS_UTC = 37.0
 # 2000-01-01.5 TT, 2010-06-15, 2027-01-01T00:00 UTC (TT = UTC + 69.184 s), 2027-07-02, 2045-03-01.
-EPOCHS_S = [0.0, 329_832_000.0, 851_990_469.184, 867_715_200.0, 1_425_168_000.0]
+EPOCHS_S = [0.0, 329_832_000.0, 852_033_669.184, 867_715_200.0, 1_425_168_000.0]
 
 
 def rz(a):
@@ -67,7 +67,7 @@ def de421_rows():
     emrat = eph.EMRAT
     rows = []
     # Every 3 days over 2027 and two far epochs; DE421 is in TDB, taken equal to TT.
-    epochs = [851_990_469.184 + k * 3 * 86400.0 for k in range(122)] + [0.0, 329_832_000.0]
+    epochs = [852_033_669.184 + k * 3 * 86400.0 for k in range(122)] + [0.0, 329_832_000.0]
     for t in epochs:
         jd = DJ00 + t / 86400.0
         moon = eph.position("moon", jd)[:, 0]  # geocentric, km
