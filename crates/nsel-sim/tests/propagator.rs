@@ -22,8 +22,14 @@ fn geo_like() -> CartesianState {
     }
 }
 
+/// Two-body motion at tight tolerances, to test the integration against Kepler at the mm level.
 fn two_body() -> Perturbed {
-    Perturbed::new(MU_EARTH, Settings::default(), EarthOrientation::default()).unwrap()
+    let tight = Settings {
+        rtol: 1e-12,
+        atol: 1e-6,
+        ..Settings::default()
+    };
+    Perturbed::new(MU_EARTH, tight, EarthOrientation::default()).unwrap()
 }
 
 #[test]

@@ -31,11 +31,13 @@ pub struct Settings {
 }
 
 impl Default for Settings {
-    /// rtol = 1e-12, atol = 1e-6 (mm and mm/s for an orbit in SI), h_max = 3 h, 1e6 steps.
+    /// rtol = 1e-10, atol = 1e-4 (0.1 mm and 0.1 mm/s for an orbit in SI), h_max = 3 h, 1e6
+    /// steps. At GEO this is 4 mm from a run at rtol = 1e-12 after 14 days of the full model
+    /// (396 steps instead of 704), far below the model's own errors.
     fn default() -> Self {
         Self {
-            rtol: 1e-12,
-            atol: 1e-6,
+            rtol: 1e-10,
+            atol: 1e-4,
             h_max: 10_800.0,
             max_steps: 1_000_000,
         }
