@@ -4,6 +4,15 @@
 //! the Sun to about 0.1-1 arcmin (Eqs 3.43-3.47), the Moon to a few arcmin and 500 km in distance
 //! (Eqs 3.48-3.49). Both are in the ecliptic and equinox of J2000 and are rotated into EME2000
 //! by the J2000 obliquity (Eq 3.45). Time is TT (as TDB), Julian centuries since J2000.
+//!
+//! The longer lunar series of Meeus (1998), Chapter 47, is [`MoonMeeus`]: within 7 arcsec and
+//! 8 km of DE421, 25 times closer than the Montenbruck & Gill Moon (3 arcmin, 340 km). It is the
+//! Moon of [`crate::forces::ThirdBody::moon`].
+
+mod meeus;
+mod meeus_table;
+
+pub use meeus::MoonMeeus;
 
 use nalgebra::Vector3;
 

@@ -31,6 +31,7 @@ pub mod events;
 pub mod forces;
 pub mod integrator;
 pub mod propagator;
+pub(crate) mod series;
 pub mod time;
 
 pub use error::{Error, Result};

@@ -2,7 +2,7 @@
 //! `oracle/generate_fixtures.py`), at the accuracy Montenbruck & Gill quote (Sec 3.3.2).
 
 use nalgebra::Vector3;
-use nsel_sim::ephemeris::{Ephemeris, MoonLowPrecision, SunLowPrecision};
+use nsel_sim::ephemeris::{Ephemeris, MoonLowPrecision, MoonMeeus, SunLowPrecision};
 
 include!("oracle/de421_fixtures.rs");
 
@@ -49,4 +49,24 @@ fn moon_low_precision_against_de421() {
     // A few arcmin and about 500 km (Montenbruck & Gill Sec 3.3.2).
     assert!(worst.to_degrees() * 60.0 < 10.0);
     assert!(worst_dist < 1_000e3);
+}
+
+#[test]
+fn moon_meeus_against_de421() {
+    let mut worst: f64 = 0.0;
+    let mut worst_dist: f64 = 0.0;
+    for (t, _, moon) in DE421 {
+        let m = Vector3::from(*moon);
+        let p = MoonMeeus.position(*t);
+        worst = worst.max(angle(&p, &m));
+        worst_dist = worst_dist.max((p.norm() - m.norm()).abs());
+    }
+    println!(
+        "Moon (Meeus): worst direction {:.1} arcsec, worst distance {:.1} km",
+        worst.to_degrees() * 3600.0,
+        worst_dist / 1e3
+    );
+    // Meeus Ch. 47: about 10 arcsec in longitude, 4 arcsec in latitude.
+    assert!(worst.to_degrees() * 3600.0 < 10.0);
+    assert!(worst_dist < 10e3);
 }

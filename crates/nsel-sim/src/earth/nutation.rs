@@ -2,6 +2,7 @@
 
 use super::nutation_table::TERMS;
 use crate::constants::ARCSEC;
+use crate::series::MultipleAngles;
 
 /// 0.1 microarcsecond, rad.
 const UNIT: f64 = ARCSEC * 1e-7;
@@ -26,42 +27,19 @@ pub fn delaunay_arguments(t: f64) -> [f64; 5] {
     ]
 }
 
-/// Largest |multiplier| of a fundamental argument in the series.
-const MAX_MULTIPLE: usize = 4;
-
-/// (cos, sin) products: the angle sum of two unit phasors.
-fn rotate(a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
-    (a.0 * b.0 - a.1 * b.1, a.0 * b.1 + a.1 * b.0)
-}
-
 /// Nutation (Delta psi, Delta epsilon), rad, of the IAU 2000B model (McCarthy & Luzum 2003,
 /// Eq 1 with the 77 terms of their Table 1 and the planetary offsets), at `t` Julian centuries of TT
 /// since J2000. Accurate to 1 mas against IAU 2000A from 1995 to 2050; 1 mas is 0.2 m at GEO.
 ///
-/// The sine and cosine of each term's argument are built from tables of the multiples
-/// k = -4..4 of the five fundamental arguments (5 sin/cos instead of 77), exact to rounding.
+/// The sine and cosine of each term's argument come from tables of the multiples k = -4..4 of the
+/// five fundamental arguments (5 sin/cos instead of 77), exact to rounding.
 pub fn nutation_iau2000b(t: f64) -> (f64, f64) {
-    let f = delaunay_arguments(t);
-    let mut table = [[(1.0, 0.0); 2 * MAX_MULTIPLE + 1]; 5];
-    for (row, &a) in table.iter_mut().zip(f.iter()) {
-        let (s, c) = a.sin_cos();
-        for k in 1..=MAX_MULTIPLE {
-            let up = rotate(row[MAX_MULTIPLE + k - 1], (c, s));
-            row[MAX_MULTIPLE + k] = up;
-            row[MAX_MULTIPLE - k] = (up.0, -up.1);
-        }
-    }
+    // Multipliers up to 4 in the table: angles -4..=4.
+    let angles = MultipleAngles::<5, 9>::new(&delaunay_arguments(t));
     let (mut dpsi, mut deps) = (0.0, 0.0);
     // Smallest terms first, for rounding.
     for (m, c) in TERMS.iter().rev() {
-        let mut phasor = (1.0, 0.0);
-        for (row, &k) in table.iter().zip(m.iter()) {
-            if k != 0 {
-                // |k| <= MAX_MULTIPLE for every term of the table (checked by the oracle test).
-                phasor = rotate(phasor, row[(MAX_MULTIPLE as i64 + i64::from(k)) as usize]);
-            }
-        }
-        let (co, s) = phasor;
+        let (co, s) = angles.cos_sin(m);
         dpsi += (c[0] + c[1] * t) * s + c[2] * co;
         deps += (c[3] + c[4] * t) * co + c[5] * s;
     }

@@ -4,7 +4,7 @@ use nalgebra::Vector3;
 
 use super::ForceModel;
 use crate::constants::{MU_MOON, MU_SUN};
-use crate::ephemeris::{Ephemeris, MoonLowPrecision, SunLowPrecision};
+use crate::ephemeris::{Ephemeris, MoonMeeus, SunLowPrecision};
 
 /// The tidal acceleration of a body of parameter `mu` (m^3/s^2) at geocentric position `s` (m) on a
 /// satellite at `r` (m): `mu ((s - r)/|s - r|^3 - s/|s|^3)` (Montenbruck & Gill 2000, Eq 3.37),
@@ -45,9 +45,9 @@ impl ThirdBody {
         Self::new(MU_SUN, Box::new(SunLowPrecision))
     }
 
-    /// The Moon: DE440 GM with the Montenbruck & Gill low-precision series.
+    /// The Moon: DE440 GM with the series of Meeus, Chapter 47.
     pub fn moon() -> Self {
-        Self::new(MU_MOON, Box::new(MoonLowPrecision))
+        Self::new(MU_MOON, Box::new(MoonMeeus))
     }
 }
 
