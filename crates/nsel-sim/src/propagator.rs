@@ -320,8 +320,9 @@ impl Perturbed {
     /// (lambda = f + argp + raan, as in [`nsel_core::NonsingularElements`]) reaches
     /// `lambda_target` (rad, unwrapped), and stops exactly there (root finding on the dense
     /// output, to 1 us). `lambda_start` is the unwrapped value of the state's own true longitude;
-    /// it fixes the branch, and the 2 pi wraps are counted along the way. Returns the time
-    /// (s of TT since J2000) and the state at the event.
+    /// it fixes the branch, and the 2 pi wraps are counted along the way (steps are capped at an
+    /// eighth of the osculating period for that). For prograde orbits, whose longitude increases.
+    /// Returns the time (s of TT since J2000) and the state at the event.
     ///
     /// # Errors
     /// [`Error::InvalidParameter`] if `lambda_start` is not the state's longitude (mod 2 pi, to

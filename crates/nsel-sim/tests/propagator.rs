@@ -114,3 +114,12 @@ fn coast_to_true_longitude_checks_its_branch_and_limit() {
     let e = short.coast_to_true_longitude(&s0, T0, lam0, lam0 + 3.0, &mut NoHandler);
     assert!(matches!(e, Err(nsel_sim::Error::EventNotFound { .. })));
 }
+
+#[test]
+fn the_propagator_and_its_forces_are_send_and_sync() {
+    fn check<T: Send + Sync>() {}
+    check::<Perturbed>();
+    check::<nsel_sim::forces::Geopotential>();
+    check::<nsel_sim::forces::ThirdBody>();
+    check::<nsel_sim::forces::SolarRadiationPressure>();
+}

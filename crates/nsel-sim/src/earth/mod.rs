@@ -11,8 +11,8 @@
 //! Neglected: polar motion (x_p, y_p, up to about 0.5 arcsec, IERS 2010 Eq 5.3). It tilts the
 //! Earth-fixed axes by less than 2.5e-6 rad, which moves the sub-satellite point by less than 1e-4
 //! deg. Its effect on the orbit through the geopotential is measured in `tests/polar_motion.rs`:
-//! 2 mm after 14 days at GEO for a pole offset of (0.2", 0.4"). Also neglected: the TIO locator s' (under 0.1 mas per century) and the
-//! IAU 2000A terms beyond 2000B (1 mas, 0.2 m at GEO).
+//! 2 mm after 14 days at GEO for a pole offset of (0.2", 0.4"). Also neglected: the TIO locator
+//! s' (under 0.1 mas per century) and the IAU 2000A terms beyond 2000B (1 mas, 0.2 m at GEO).
 
 mod nutation_table;
 
