@@ -1,6 +1,6 @@
 //! Longitude acceleration from free drift at GEO (2027-01-01T00:00:00 UTC), geopotential 8x8
 //! alone and with the Sun and Moon added: a parabola fit to the sub-satellite longitude over
-//! 14 and 28 days. Luni-solar terms add long-period longitude motion, so the fits move.
+//! 14, 21 and 28 days. Luni-solar terms add long-period longitude motion, so the fits move.
 //!
 //! `cargo run -p nsel-sim --release --example longitude_drift`
 
@@ -64,7 +64,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("lon (deg)  fit (d)  8x8 (deg/day^2)  8x8+Sun+Moon (deg/day^2)  change");
     for lon in [30.0, 75.0, -105.0, 165.0, -15.0] {
         let s0 = geostationary(&eo, lon)?;
-        for days in [14.0, 28.0] {
+        for days in [14.0, 21.0, 28.0] {
             let a = acceleration(&pg, &s0, days)?;
             let b = acceleration(&pl, &s0, days)?;
             println!(
