@@ -9,6 +9,18 @@ use crate::constants::{AU, R_EARTH_SHADOW, R_SUN, SOLAR_PRESSURE_1AU};
 use crate::ephemeris::{Ephemeris, SunLowPrecision};
 use crate::{Error, Result};
 
+/// The apparent radius of the Sun `a`, of the Earth `b` and their apparent separation `c` (rad),
+/// seen from the satellite at `r` with the Sun at `s` (geocentric, m): Montenbruck & Gill Eq 3.85.
+fn shadow_geometry(r: &Vector3<f64>, s: &Vector3<f64>) -> (f64, f64, f64) {
+    let to_sun = s - r;
+    let a = (R_SUN / to_sun.norm()).asin();
+    let b = (R_EARTH_SHADOW / r.norm()).asin();
+    let c = (-r.dot(&to_sun) / (r.norm() * to_sun.norm()))
+        .clamp(-1.0, 1.0)
+        .acos();
+    (a, b, c)
+}
+
 /// Fraction of the Sun's disc seen from the satellite at `r` (m), with the Sun at `s` (m), both
 /// geocentric: 1 in sunlight, 0 in the umbra, between in the penumbra (or an annular eclipse).
 ///
@@ -18,12 +30,7 @@ use crate::{Error, Result};
 /// A = a^2 acos(x/a) + b^2 acos((c - x)/b) - c y, with x = (c^2 + a^2 - b^2)/(2c), y = sqrt(a^2 - x^2),
 /// and the fraction is 1 - A/(pi a^2).
 pub fn shadow_fraction(r: &Vector3<f64>, s: &Vector3<f64>) -> f64 {
-    let to_sun = s - r;
-    let a = (R_SUN / to_sun.norm()).asin();
-    let b = (R_EARTH_SHADOW / r.norm()).asin();
-    let c = (-r.dot(&to_sun) / (r.norm() * to_sun.norm()))
-        .clamp(-1.0, 1.0)
-        .acos();
+    let (a, b, c) = shadow_geometry(r, s);
     if c >= a + b {
         1.0
     } else if c <= b - a {
@@ -116,5 +123,20 @@ impl ForceModel for SolarRadiationPressure {
         let d = r - s;
         let dist = d.norm();
         nu * SOLAR_PRESSURE_1AU * (AU / dist).powi(2) * self.cr_area_over_mass * d / dist
+    }
+
+    /// Two: the outer edge of the penumbra, `c - (a + b)`, and the inner one, `c - |a - b|`
+    /// (the umbra, or the annular phase), in the notation of [`shadow_fraction`].
+    fn switching_functions(&self) -> usize {
+        2
+    }
+
+    fn switching_function(&self, index: usize, t_tt_j2000_s: f64, r: &Vector3<f64>) -> f64 {
+        let (a, b, c) = shadow_geometry(r, &self.sun.position(t_tt_j2000_s));
+        if index == 0 {
+            c - (a + b)
+        } else {
+            c - (a - b).abs()
+        }
     }
 }

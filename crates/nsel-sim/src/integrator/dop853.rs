@@ -12,8 +12,9 @@ const SAFE: f64 = 0.9;
 const FAC_MIN: f64 = 0.333;
 const FAC_MAX: f64 = 6.0;
 
-/// An integration in progress: the current time, state, derivative and step size.
-#[derive(Debug, Clone)]
+/// An integration in progress: the current time, state, derivative and step size. Cloning it
+/// saves the integration to take a step again (the ODE is borrowed, not cloned).
+#[derive(Debug)]
 pub struct Dop853<'a, O, const N: usize> {
     ode: &'a O,
     settings: Settings,
@@ -23,6 +24,12 @@ pub struct Dop853<'a, O, const N: usize> {
     h: f64,
     facold: f64,
     steps: usize,
+}
+
+impl<O, const N: usize> Clone for Dop853<'_, O, N> {
+    fn clone(&self) -> Self {
+        Self { ..*self }
+    }
 }
 
 impl<'a, O: Ode<N>, const N: usize> Dop853<'a, O, N> {

@@ -10,8 +10,14 @@ use crate::constants::MU_EARTH;
 use crate::earth::{EarthOrientation, SubSatellitePoint};
 use crate::events::find_crossing;
 use crate::forces::{ForceModel, Geopotential, GravityField, SolarRadiationPressure, ThirdBody};
-use crate::integrator::{DenseStep, Dop853, Ode, Settings};
+use crate::integrator::{DenseStep, Ode, Settings};
 use crate::{Error, Result};
+
+mod driver;
+mod handlers;
+
+use driver::{Never, Terminal};
+pub use handlers::{NoHandler, Sample, Sampler, StepHandler, StepInterpolator};
 
 /// The state vector of the integration: (r, v) in EME2000, m and m/s.
 pub type State = SVector<f64, 6>;
@@ -24,100 +30,6 @@ fn to_state(y: &State) -> CartesianState {
     CartesianState {
         r: y.fixed_rows::<3>(0).into_owned(),
         v: y.fixed_rows::<3>(3).into_owned(),
-    }
-}
-
-/// One accepted step as a step handler sees it: absolute times (s of TT since J2000) and
-/// interpolated states. The last step of a coast is cut at the coast's end (the stop time or the
-/// event), so the steps handed over tile the coast exactly.
-#[derive(Debug, Clone, Copy)]
-pub struct StepInterpolator<'a> {
-    t_ref: f64,
-    step: &'a DenseStep<6>,
-    t_end: f64,
-}
-
-impl StepInterpolator<'_> {
-    /// Start of the step, s of TT since J2000.
-    pub fn t_start(&self) -> f64 {
-        self.t_ref + self.step.t0
-    }
-
-    /// End of the step, s of TT since J2000.
-    pub fn t_end(&self) -> f64 {
-        self.t_end
-    }
-
-    /// The interpolated EME2000 state at `t_tt_j2000_s`, which should lie in the step.
-    pub fn state_at(&self, t_tt_j2000_s: f64) -> CartesianState {
-        to_state(&self.step.interpolate(t_tt_j2000_s - self.t_ref))
-    }
-}
-
-/// Receives each accepted step of a coast (Orekit's `OrekitStepHandler` idea).
-pub trait StepHandler {
-    /// Called once per accepted step, in time order.
-    fn handle_step(&mut self, step: &StepInterpolator<'_>);
-}
-
-/// A handler that ignores the steps.
-#[derive(Debug, Clone, Copy, Default)]
-pub struct NoHandler;
-
-impl StepHandler for NoHandler {
-    fn handle_step(&mut self, _step: &StepInterpolator<'_>) {}
-}
-
-/// One sample of a trajectory.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Sample {
-    /// Time, s of TT since J2000.
-    pub t_tt_j2000_s: f64,
-    /// EME2000 state.
-    pub state: CartesianState,
-}
-
-/// A step handler that samples the dense output on a fixed grid `t_first + k dt`.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Sampler {
-    next: f64,
-    dt: f64,
-    /// The samples so far.
-    pub samples: Vec<Sample>,
-}
-
-impl Sampler {
-    /// Samples every `dt_s` seconds from `t_first_tt_j2000_s` on.
-    ///
-    /// # Errors
-    /// [`Error::InvalidParameter`] unless `dt_s` is positive and finite.
-    pub fn new(t_first_tt_j2000_s: f64, dt_s: f64) -> Result<Self> {
-        if !(dt_s > 0.0 && dt_s.is_finite()) {
-            return Err(Error::InvalidParameter {
-                name: "step_s",
-                value: dt_s,
-                reason: "must be positive and finite",
-            });
-        }
-        Ok(Self {
-            next: t_first_tt_j2000_s,
-            dt: dt_s,
-            samples: Vec::new(),
-        })
-    }
-}
-
-impl StepHandler for Sampler {
-    fn handle_step(&mut self, step: &StepInterpolator<'_>) {
-        // A sample within 1 us of the end belongs to this step, not to the next one.
-        while self.next <= step.t_end() + 1e-6 {
-            let t = self.next.min(step.t_end());
-            self.samples.push(Sample {
-                t_tt_j2000_s: t,
-                state: step.state_at(t),
-            });
-            self.next += self.dt;
-        }
     }
 }
 
@@ -277,7 +189,8 @@ impl Perturbed {
     }
 
     /// Coasts `state` from `t0_tt_j2000_s` for `dt_s` >= 0 seconds, stopping exactly at the end, and
-    /// hands every step to `handler`. Returns the final state.
+    /// hands every step to `handler`. Returns the final state. Steps also end exactly on the
+    /// switching functions of the force models (shadow entry and exit).
     ///
     /// # Errors
     /// Invalid input or an integration failure.
@@ -304,16 +217,15 @@ impl Perturbed {
             mu: self.mu,
             t_ref: t0_tt_j2000_s,
         };
-        let mut solver = Dop853::new(&ode, 0.0, to_vector(state), self.settings)?;
-        while solver.t() < dt_s {
-            let step = solver.step(dt_s)?;
-            handler.handle_step(&StepInterpolator {
-                t_ref: t0_tt_j2000_s,
-                step: &step,
-                t_end: t0_tt_j2000_s + step.t1(),
-            });
-        }
-        Ok(to_state(solver.y()))
+        let end = driver::run(
+            &ode,
+            to_vector(state),
+            self.settings,
+            dt_s,
+            &mut Never,
+            handler,
+        )?;
+        Ok(to_state(&end.y))
     }
 
     /// Coasts `state` from `t0_tt_j2000_s` until its osculating true longitude
@@ -355,7 +267,7 @@ impl Perturbed {
         if lambda_target == lambda_start {
             return Ok((t0_tt_j2000_s, *state));
         }
-        // Keep every step under an eighth of an orbit so the unwrapping below is unambiguous.
+        // Keep every step under an eighth of an orbit so the unwrapping is unambiguous.
         let period = TAU * (elements.a.powi(3) / self.mu).sqrt();
         let settings = Settings {
             h_max: self.settings.h_max.min(period / 8.0),
@@ -366,50 +278,26 @@ impl Perturbed {
             mu: self.mu,
             t_ref: t0_tt_j2000_s,
         };
-        let mu = self.mu;
-        let true_longitude =
-            |y: &State| -> Result<f64> { Ok(to_state(y).to_nonsingular(mu)?.lambda) };
-        let mut solver = Dop853::new(&ode, 0.0, to_vector(state), settings)?;
-        // Unwrapped longitude at the start of the current step, and its wrapped value.
-        let mut lam_u = lambda_start;
-        let mut lam_w = elements.lambda;
-        while solver.t() < self.max_coast_s {
-            let step = solver.step(self.max_coast_s)?;
-            let lam_w_end = true_longitude(&to_vector(&to_state(solver.y())))?;
-            let lam_u_end = lam_u + wrap_pi(lam_w_end - lam_w);
-            if lam_u_end >= lambda_target {
-                let (base_u, base_w) = (lam_u, lam_w);
-                let g = |_t: f64, y: &State| match true_longitude(y) {
-                    Ok(l) => base_u + wrap_pi(l - base_w) - lambda_target,
-                    Err(_) => f64::NAN,
-                };
-                let t_event = find_crossing(
-                    &step,
-                    &g,
-                    (step.t0, lam_u - lambda_target),
-                    (step.t1(), lam_u_end - lambda_target),
-                );
-                handler.handle_step(&StepInterpolator {
-                    t_ref: t0_tt_j2000_s,
-                    step: &step,
-                    t_end: t0_tt_j2000_s + t_event,
-                });
-                return Ok((
-                    t0_tt_j2000_s + t_event,
-                    to_state(&step.interpolate(t_event)),
-                ));
-            }
-            handler.handle_step(&StepInterpolator {
-                t_ref: t0_tt_j2000_s,
-                step: &step,
-                t_end: t0_tt_j2000_s + step.t1(),
+        let mut event = Longitude {
+            mu: self.mu,
+            target: lambda_target,
+            unwrapped: lambda_start,
+            wrapped: elements.lambda,
+        };
+        let end = driver::run(
+            &ode,
+            to_vector(state),
+            settings,
+            self.max_coast_s,
+            &mut event,
+            handler,
+        )?;
+        if !end.terminated {
+            return Err(Error::EventNotFound {
+                limit_s: self.max_coast_s,
             });
-            lam_u = lam_u_end;
-            lam_w = lam_w_end;
         }
-        Err(Error::EventNotFound {
-            limit_s: self.max_coast_s,
-        })
+        Ok((t0_tt_j2000_s + end.t, to_state(&end.y)))
     }
 
     /// Samples the free drift of `state` every `step_s` seconds over `duration_s`, from the dense
@@ -433,6 +321,45 @@ impl Perturbed {
             });
         }
         Ok(sampler.samples)
+    }
+}
+
+/// The true-longitude event: the unwrapped longitude at the start of the part of a step being
+/// searched, and its wrapped value; the 2 pi wraps are counted from one to the next.
+struct Longitude {
+    mu: f64,
+    target: f64,
+    unwrapped: f64,
+    wrapped: f64,
+}
+
+impl Longitude {
+    fn wrapped_at(&self, y: &State) -> Result<f64> {
+        Ok(to_state(y).to_nonsingular(self.mu)?.lambda)
+    }
+}
+
+impl Terminal for Longitude {
+    fn search(&mut self, step: &DenseStep<6>, t_end: f64, y_end: &State) -> Result<Option<f64>> {
+        let w_end = self.wrapped_at(y_end)?;
+        let u_end = self.unwrapped + wrap_pi(w_end - self.wrapped);
+        if u_end >= self.target {
+            let (base_u, base_w, target, mu) = (self.unwrapped, self.wrapped, self.target, self.mu);
+            let g = |_t: f64, y: &State| match to_state(y).to_nonsingular(mu) {
+                Ok(n) => base_u + wrap_pi(n.lambda - base_w) - target,
+                Err(_) => f64::NAN,
+            };
+            let t = find_crossing(
+                step,
+                &g,
+                (step.t0, base_u - target),
+                (t_end, u_end - target),
+            );
+            return Ok(Some(t));
+        }
+        self.unwrapped = u_end;
+        self.wrapped = w_end;
+        Ok(None)
     }
 }
 
