@@ -15,8 +15,10 @@
 //!
 //! * [`earth`]: EME2000 to Earth-fixed (frame bias, IAU 2006 precession, IAU 2000B nutation, GAST);
 //!   the sub-satellite point.
-//! * [`ephemeris`]: analytic Sun and Moon positions (Montenbruck & Gill 2000, Sec 3.3.2).
-//! * [`forces`]: the [`forces::ForceModel`] trait; geopotential, third bodies, solar pressure.
+//! * [`ephemeris`]: analytic Sun (Montenbruck & Gill 2000, Sec 3.3.2) and Moon (Meeus 1998,
+//!   Ch. 47) positions.
+//! * [`forces`]: the [`forces::ForceModel`] trait; geopotential, third bodies, solar pressure (its
+//!   shadow edges are switching functions that the propagator steps onto exactly).
 //! * [`integrator`]: DOP853 with dense output, generic over the ODE.
 //! * [`events`]: root finding on the dense output.
 //! * [`propagator`]: the [`propagator::Perturbed`] propagator (central attraction added last).

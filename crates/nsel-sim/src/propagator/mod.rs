@@ -167,7 +167,8 @@ impl Perturbed {
         self
     }
 
-    /// Sets the longest coast that [`Perturbed::coast_to_true_longitude`] tries, s.
+    /// Sets the longest coast that [`Perturbed::coast_to_true_longitude`] tries, s (> 0; the
+    /// default is 30 days).
     pub fn with_max_coast(mut self, max_coast_s: f64) -> Self {
         self.max_coast_s = max_coast_s;
         self
