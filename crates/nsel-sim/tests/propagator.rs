@@ -123,3 +123,44 @@ fn the_propagator_and_its_forces_are_send_and_sync() {
     check::<nsel_sim::forces::ThirdBody>();
     check::<nsel_sim::forces::SolarRadiationPressure>();
 }
+
+#[test]
+fn perturbed_longitude_stop_agrees_with_a_timed_coast() {
+    use nsel_sim::propagator::{ForceSelection, Spacecraft};
+    let eo = EarthOrientation::default();
+    let sel = ForceSelection {
+        gravity: Some((8, 8)),
+        sun: true,
+        moon: true,
+        srp: Some(Spacecraft {
+            mass_kg: 3000.0,
+            srp_area_m2: 30.0,
+            cr: 1.3,
+        }),
+    };
+    let p = Perturbed::from_selection(&sel, eo).unwrap();
+    let s0 = geo_like();
+    let lam0 = s0.to_nonsingular(MU_EARTH).unwrap().lambda;
+    let target = lam0 + 2.0 * std::f64::consts::TAU + 1.0;
+    let (t, s) = p
+        .coast_to_true_longitude(&s0, T0, lam0, target, &mut NoHandler)
+        .unwrap();
+    let lam = s.to_nonsingular(MU_EARTH).unwrap().lambda;
+    let miss = (lam - target).rem_euclid(std::f64::consts::TAU);
+    assert!(
+        miss.min(std::f64::consts::TAU - miss) < 1e-9,
+        "miss {miss:e}"
+    );
+    // The same flight as a timed coast, and in two legs.
+    let timed = p.coast(&s0, T0, t - T0, &mut NoHandler).unwrap();
+    assert!(
+        (timed.r - s.r).norm() < 1e-2,
+        "{} m",
+        (timed.r - s.r).norm()
+    );
+    let half = p.coast(&s0, T0, 0.5 * (t - T0), &mut NoHandler).unwrap();
+    let legs = p
+        .coast(&half, T0 + 0.5 * (t - T0), 0.5 * (t - T0), &mut NoHandler)
+        .unwrap();
+    assert!((legs.r - s.r).norm() < 1e-2, "{} m", (legs.r - s.r).norm());
+}
