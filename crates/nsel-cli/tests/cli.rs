@@ -554,3 +554,59 @@ fn hostile_inputs_are_rejected_precisely() {
     let o = nsel(&["validate", "--samples", "1000000000000"]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
 }
+
+/// Issue 11: OPM and OEM output, and the usage errors when the scenario lacks what they need.
+#[test]
+fn opm_and_oem_formats() {
+    let with_epoch = format!(
+        "epoch = \"2027-01-01T00:00:00 UTC\"\n{GOOD}[spacecraft]\nmass_kg = 3000.0\nisp_s = 300.0\n"
+    );
+    let path = scratch("epoch.toml");
+    std::fs::write(&path, &with_epoch).unwrap();
+    let p = path.to_str().unwrap();
+    let created = ["--creation-date", "2027-01-02T00:00:00 UTC"];
+    let o = nsel(&[&["plan", p, "--format", "opm"][..], &created].concat());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let opm = stdout(&o);
+    assert!(opm.starts_with("CCSDS_OPM_VERS"), "{opm}");
+    assert!(opm.contains("CREATION_DATE        = 2027-01-02T00:00:00.000"));
+    assert!(opm.contains("MAN_REF_FRAME        = RTN") && opm.contains("MAN_DELTA_MASS"));
+    // The same bytes again (a fixed creation date makes output reproducible).
+    let again = nsel(&[&["plan", p, "--format", "opm"][..], &created].concat());
+    assert_eq!(stdout(&again), opm);
+    let o = nsel(
+        &[
+            &["plan", p, "--format", "oem", "--step-s", "900"][..],
+            &created,
+        ]
+        .concat(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("INTERPOLATION        = HERMITE"));
+    // No epoch, no mass: usage errors (exit 2) naming what to add.
+    let path = scratch("noepoch.toml");
+    std::fs::write(&path, GOOD).unwrap();
+    let o = nsel(&["plan", path.to_str().unwrap(), "--format", "oem"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("epoch = "), "{}", stderr(&o));
+    let path = scratch("nomass.toml");
+    std::fs::write(
+        &path,
+        format!("epoch = \"2027-01-01T00:00:00 UTC\"\n{GOOD}"),
+    )
+    .unwrap();
+    let o = nsel(&["plan", path.to_str().unwrap(), "--format", "opm"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("spacecraft.mass_kg"), "{}", stderr(&o));
+    // An OPM in a frame nsel does not handle: bad data (65), naming the frame.
+    let data = repo().join("crates/nsel-ccsds/tests/data/bad_frame.opm");
+    let path = scratch("itrf.toml");
+    let scenario = GOOD.replace(
+        "a_km = 42164.0\ne = 0.2\ni_deg = 10.0\nraan_deg = 0.0\nargp_deg = 0.0\nf_deg = 0.0\n",
+        &format!("opm = \"{}\"\n", data.display()),
+    );
+    std::fs::write(&path, scenario).unwrap();
+    let o = nsel(&["plan", path.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(65), "{}", stderr(&o));
+    assert!(stderr(&o).contains("REF_FRAME"), "{}", stderr(&o));
+}

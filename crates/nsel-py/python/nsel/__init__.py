@@ -23,6 +23,7 @@ from nsel._nsel import (
     InfeasibleError,
     InvalidInputError,
     NselError,
+    Opm,
     Plan,
     Scenario,
     ScenarioFileError,
@@ -43,6 +44,7 @@ from nsel._nsel import (
     nonsingular_from_cartesian,
     nonsingular_from_classical,
     plan,
+    read_opm,
     solve_impulses,
 )
 
@@ -52,6 +54,7 @@ __all__ = [
     "InfeasibleError",
     "InvalidInputError",
     "NselError",
+    "Opm",
     "Plan",
     "Scenario",
     "ScenarioFileError",
@@ -72,5 +75,6 @@ __all__ = [
     "nonsingular_from_cartesian",
     "nonsingular_from_classical",
     "plan",
+    "read_opm",
     "solve_impulses",
 ]
