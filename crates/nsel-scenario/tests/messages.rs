@@ -1,4 +1,5 @@
 //! Issue 11's acceptance: a plan's OPM read back as an initial state gives the same plan, the OEM is
+#![allow(clippy::needless_range_loop)]
 //! the executed trajectory, burn epochs count leap seconds, and OPMs in GCRF are accepted.
 
 use std::path::{Path, PathBuf};
