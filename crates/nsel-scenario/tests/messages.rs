@@ -1,6 +1,6 @@
 //! Issue 11's acceptance: a plan's OPM read back as an initial state gives the same plan, the OEM is
-#![allow(clippy::needless_range_loop)]
 //! the executed trajectory, burn epochs count leap seconds, and OPMs in GCRF are accepted.
+#![allow(clippy::needless_range_loop)]
 
 use std::path::{Path, PathBuf};
 
