@@ -123,12 +123,12 @@ fn shooting_failure_message_tells_stall_from_large_change() {
     // A tolerance below the round-off of the flown orbit (its e is ~1e-15): the iteration stalls.
     config.shooting = ShootingOptions {
         max_iterations: 12,
-        tol_a: 1e-3,
-        tol_elements: 1e-16,
+        tol_a: 1e-13,
+        tol_elements: 1e-17,
     };
     let err = plan(&initial, &target, &config).unwrap_err().to_string();
     assert!(err.contains("did not converge in 12 iterations"), "{err}");
-    assert!(err.contains("stalled just above its tolerance"), "{err}");
+    assert!(err.contains("stalled at the round-off"), "{err}");
     config.shooting = ShootingOptions {
         max_iterations: 1,
         ..ShootingOptions::default()

@@ -157,7 +157,7 @@ pub enum Error {
     /// The one-orbit shooting iteration did not reach the target within its iteration cap.
     #[error(
         "shooting did not converge in {iterations} iterations (residual: a {residual_a_m:.3e} m, tolerance {tol_a_m:.1e} m; other elements {residual_max:.3e}, tolerance {tol_elements:.1e}); {hint}",
-        hint = shooting_hint(*stalled, *residual_a_m, *residual_max, *tol_a_m, *tol_elements)
+        hint = stop.hint()
     )]
     ShootingNotConverged {
         /// Iterations performed.
@@ -170,9 +170,8 @@ pub enum Error {
         tol_a_m: f64,
         /// The tolerance on xi, eta, zeta, psi.
         tol_elements: f64,
-        /// Whether the last iteration failed to halve the smallest error of the earlier ones
-        /// (measured in tolerances).
-        stalled: bool,
+        /// How it stopped: still converging, stalled at round-off, or stalled far from the target.
+        stop: ShootingStop,
     },
     /// A burn of the executed plan left the elliptic regime (the flown orbit became parabolic or
     /// hyperbolic).
@@ -228,15 +227,30 @@ pub enum Error {
     },
 }
 
-/// Why shooting stopped: still converging, stalled just above its tolerance, or stalled far
-/// from the target.
-fn shooting_hint(stalled: bool, a: f64, max: f64, tol_a: f64, tol: f64) -> &'static str {
-    if !stalled {
-        "it was still converging: allow more iterations"
-    } else if a <= 100.0 * tol_a && max <= 100.0 * tol {
-        "it stalled just above its tolerance: loosen the shooting tolerance"
-    } else {
-        "it stalled: the change may be too large for one orbit; use more revolutions or the feedback strategy"
+/// How a shooting iteration that reached its cap stopped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ShootingStop {
+    /// The last iteration still halved the best error so far: more iterations would help.
+    StillConverging,
+    /// It stalled within the round-off of the flown orbit (or 100 tolerances): the tolerance is
+    /// tighter than the arithmetic allows.
+    RoundOff,
+    /// It stalled far from the target: the change is too large for one orbit.
+    Stalled,
+}
+
+impl ShootingStop {
+    /// The advice of the error message.
+    pub fn hint(self) -> &'static str {
+        match self {
+            Self::StillConverging => "it was still converging: allow more iterations",
+            Self::RoundOff => {
+                "it stalled at the round-off of the flown orbit, just above its tolerance: loosen the shooting tolerance"
+            }
+            Self::Stalled => {
+                "it stalled: the change may be too large for one orbit; use more revolutions or the feedback strategy"
+            }
+        }
     }
 }
 

@@ -451,6 +451,92 @@ impl ImpulseProblem {
         })
     }
 
+    /// Certifies burns `dv` (m/s, the caller's units) with a dual vector `dual` (as reported in
+    /// [`ImpulseSolution::dual`]) for the current de, through [`ImpulseProblem::finish`]: the
+    /// projection onto `B dv = de`, the cost, and the lower bound from `dual` alone.
+    ///
+    /// # Errors
+    /// [`Error::Dimension`] unless there is one dv per burn; as [`ImpulseProblem::finish`].
+    pub fn certify(
+        &self,
+        dv: &[[f64; 3]],
+        dual: &[f64; 5],
+        status: SolverStatus,
+        iterations: u32,
+    ) -> Result<ImpulseSolution> {
+        if dv.len() != self.burns() {
+            return Err(Error::Dimension {
+                what: "burns",
+                expected: self.burns(),
+                got: dv.len(),
+            });
+        }
+        let sigma = if self.velocity_scale > 0.0 {
+            self.velocity_scale
+        } else {
+            1.0
+        };
+        let v: Vec<f64> = dv.iter().flatten().map(|x| x / sigma).collect();
+        let p = Vector5::from_fn(|i, _| {
+            let d = self.row_scale[i];
+            if d > 0.0 { dual[i] / d } else { 0.0 }
+        });
+        self.finish(&v, &p, status, iterations)
+    }
+
+    /// `dv` (m/s per burn) moved along the burns marked in `active` by the least-norm change that
+    /// adds `delta` (caller's units, a [m], xi, eta, zeta, psi) to `B dv`, measured in the
+    /// equilibrated rows. Where the active burns carry an optimal split, their directions are
+    /// `B_j^T p`, so the cost changes by `p . delta` to first order, as the optimum's does: the
+    /// shooting iteration continues this way where re-solving would hop between near-optimal
+    /// splits.
+    ///
+    /// # Errors
+    /// [`Error::Dimension`] unless `dv` and `active` have one entry per burn.
+    pub fn shift_along(
+        &self,
+        dv: &[[f64; 3]],
+        delta: &Vector5<f64>,
+        active: &[bool],
+    ) -> Result<Vec<[f64; 3]>> {
+        let n = self.burns();
+        if dv.len() != n || active.len() != n {
+            return Err(Error::Dimension {
+                what: "burns",
+                expected: n,
+                got: dv.len().min(active.len()),
+            });
+        }
+        let mut upper = [0.0f64; 15];
+        let blocks: Vec<&[f64]> = self.b.as_slice().chunks_exact(15).collect();
+        for (block, _) in blocks.iter().zip(active).filter(|(_, a)| **a) {
+            for col in block.chunks_exact(5) {
+                let c: [f64; 5] = core::array::from_fn(|i| col[i]);
+                accumulate_gram(&mut upper, &c);
+            }
+        }
+        let gram = SymmetricEigen::new(symmetric_from_upper(&upper));
+        let top = gram.eigenvalues.amax();
+        let target = delta.component_mul(&self.row_scale);
+        let mut w = Vector5::zeros();
+        for k in 0..5 {
+            let l = gram.eigenvalues[k];
+            if l > NULL_EIGENVALUE * top {
+                let u = gram.eigenvectors.column(k);
+                w += u * (u.dot(&target) / l);
+            }
+        }
+        let mut out = dv.to_vec();
+        for ((block, &is_active), out) in blocks.iter().zip(active).zip(&mut out) {
+            if is_active {
+                for (col, x) in block.chunks_exact(5).zip(out.iter_mut()) {
+                    *x += Vector5::from_column_slice(col).dot(&w);
+                }
+            }
+        }
+        Ok(out)
+    }
+
     /// `B' v` for a scaled primal `v` (3N values).
     fn times(&self, v: &[f64]) -> Vector5<f64> {
         let mut out = Vector5::zeros();

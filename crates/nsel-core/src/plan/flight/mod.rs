@@ -37,7 +37,7 @@ use crate::plan::control::{burn_longitudes, control_matrix};
 use crate::plan::problem::ImpulseProblem;
 use crate::plan::solve::solve;
 use crate::plan::target::TargetElements;
-use crate::{CartesianState, Error, Result};
+use crate::{CartesianState, Error, Result, ShootingStop};
 
 /// Plans and executes `config.revolutions` correction orbits from `initial` towards `target`.
 ///
@@ -109,6 +109,21 @@ fn unwrapped_elements(here: &Waypoint, mu: f64) -> Result<crate::NonsingularElem
     Ok(osculating.with_lambda(here.longitude + wrap_pi(osculating.lambda - here.longitude)))
 }
 
+/// Relative error in a, and absolute error in xi, eta, zeta, psi, within the round-off of an orbit
+/// flown through Cartesian states (a few hundred epsilons).
+const ROUND_OFF_A: f64 = 1e-13;
+const ROUND_OFF_ELEMENTS: f64 = 1e-13;
+
+/// The shooting error (in units of its tolerances) within which a stalled iteration continues
+/// along its active burns instead of re-solving.
+const CONTINUE_WITHIN: f64 = 1e6;
+/// Burns above this fraction of an orbit's cost are its active burns for the continued shooting.
+const ACTIVE_BURN: f64 = 1e-6;
+
+fn norm3(x: &[f64; 3]) -> f64 {
+    crate::math::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2])
+}
+
 /// Plans one orbit from `here` with the configured strategy, flies it, leaves its burns in `leg`
 /// and moves `here` to the end of the orbit.
 fn correction_orbit(
@@ -126,13 +141,11 @@ fn correction_orbit(
     let mut commanded = target.error_from(&start);
     let mut problem = ImpulseProblem::with_tolerance(&b, &commanded, &negligible)?;
     let mut iterations = 0;
-    let mut warm_start = None;
     let mut best_error = f64::INFINITY;
+    let mut continuing = false;
+    let mut solution = solve(&problem, &config.solver, None)?;
     loop {
         iterations += 1;
-        // Each shooting iteration re-solves the same B with a nearby de: warm-start from its dual.
-        let solution = solve(&problem, &config.solver, warm_start.as_ref())?;
-        warm_start = Some(solution.dual);
         leg.clear();
         let end = fly(
             here,
@@ -170,11 +183,39 @@ fn correction_orbit(
                 residual_max: residual.rows(1, 4).amax(),
                 tol_a_m: shooting.tol_a,
                 tol_elements: shooting.tol_elements,
-                stalled: error > 0.5 * best_error,
+                stop: if error <= 0.5 * best_error {
+                    ShootingStop::StillConverging
+                } else if error <= 100.0
+                    || (residual[0].abs() <= ROUND_OFF_A * target.a()
+                        && residual.rows(1, 4).amax() <= ROUND_OFF_ELEMENTS)
+                {
+                    ShootingStop::RoundOff
+                } else {
+                    ShootingStop::Stalled
+                },
             });
         }
+        // Near a degenerate optimum the optimal split can jump between neighbouring burns as de
+        // moves, and the fixed-point iteration then cycles between two splits. Once it stalls
+        // close to the target, it goes on with the split it has: dv moves along the active burns
+        // only (Gauss-Newton on the flown orbit, with B restricted to them). The moves are then
+        // tiny against the change, so the certificate stays tight to second order (see
+        // `ImpulseProblem::shift_along`); far from the target, re-solving is the only safe step.
+        continuing |= error > 0.5 * best_error && error <= CONTINUE_WITHIN;
         best_error = best_error.min(error);
         commanded += residual;
         problem.update_de(&commanded, &negligible)?;
+        solution = if continuing {
+            let active: Vec<bool> = solution
+                .dv
+                .iter()
+                .map(|d| norm3(d) > ACTIVE_BURN * solution.cost)
+                .collect();
+            let dv = problem.shift_along(&solution.dv, &residual, &active)?;
+            problem.certify(&dv, &solution.dual, solution.status, solution.iterations)?
+        } else {
+            // Each iteration re-solves the same B with a nearby de: warm-start from its dual.
+            solve(&problem, &config.solver, Some(&solution.dual))?
+        };
     }
 }
