@@ -249,7 +249,28 @@ impl ImpulseProblem {
         } else {
             de_rows
         };
+        // A de within INFEASIBLE_RESIDUAL of the range of B is accepted as reachable; the problem
+        // solved and certified is then the one with de projected onto the range. Left outside,
+        // the dual would be unbounded along the unreachable direction, and a "lower bound" could
+        // exceed the cost.
+        let null = self.null_part(&self.de);
+        if null.norm() <= INFEASIBLE_RESIDUAL * self.de.norm() {
+            self.de -= null;
+        }
         Ok(())
+    }
+
+    /// The part of a scaled vector outside the range of B' (on the Gram's null eigenvectors).
+    fn null_part(&self, x: &Vector5<f64>) -> Vector5<f64> {
+        let lmax = self.gram.eigenvalues.amax();
+        let mut out = Vector5::zeros();
+        for k in 0..5 {
+            if self.gram.eigenvalues[k] <= NULL_EIGENVALUE * lmax {
+                let u = self.gram.eigenvectors.column(k);
+                out += u * u.dot(x);
+            }
+        }
+        out
     }
 
     /// Number of burns N.
@@ -289,16 +310,12 @@ impl ImpulseProblem {
 
     /// Relative distance of de from the range of B, in the equilibrated rows.
     pub fn reachability_residual(&self) -> f64 {
-        let lmax = self.gram.eigenvalues.amax();
-        let mut null = 0.0;
-        for k in 0..5 {
-            if self.gram.eigenvalues[k] <= NULL_EIGENVALUE * lmax {
-                let c = self.gram.eigenvectors.column(k).dot(&self.de);
-                null += c * c;
-            }
-        }
         let norm = self.de.norm();
-        if norm > 0.0 { sqrt(null) / norm } else { 0.0 }
+        if norm > 0.0 {
+            self.null_part(&self.de).norm() / norm
+        } else {
+            0.0
+        }
     }
 
     /// Checks that de lies in the range of B.
