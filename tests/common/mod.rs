@@ -1,6 +1,8 @@
 //! Shared helpers of the integration tests: test orbits and independent textbook formulas.
 #![allow(dead_code)]
 
+pub mod invariants;
+
 use nalgebra::Vector3;
 use nsel::{CartesianState, ClassicalElements, MU_EARTH};
 
