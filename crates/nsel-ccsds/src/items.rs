@@ -66,6 +66,22 @@ impl Reporter<'_> {
         })
     }
 
+    /// As [`Reporter::number`], converted to SI by `factor` (1e3 for km): a value whose SI form
+    /// overflows (`X = 1e308` km) is out of range.
+    pub fn si_number(
+        &self,
+        item: &Item,
+        expected: Option<&str>,
+        factor: f64,
+    ) -> Result<f64, Error> {
+        let x = self.number(item, expected)? * factor;
+        if x.is_finite() {
+            Ok(x)
+        } else {
+            Err(self.at(item, overflow(&item.value)))
+        }
+    }
+
     /// The value as an epoch in `system`.
     pub fn epoch(&self, item: &Item, system: TimeSystem) -> Result<Epoch, Error> {
         Epoch::parse_in(&item.value, system).map_err(|e| {
@@ -137,6 +153,14 @@ pub(crate) fn parse_number(text: &str) -> Option<f64> {
         return None;
     }
     text.parse::<f64>().ok().filter(|x| x.is_finite())
+}
+
+/// The problem of a number too large to hold in SI units.
+pub(crate) fn overflow(text: &str) -> Problem {
+    Problem::BadValue {
+        text: text.to_string(),
+        reason: "too large: it overflows when converted to SI units".to_string(),
+    }
 }
 
 /// Splits a trailing `[unit]` off a KVN value.

@@ -215,12 +215,15 @@ impl Singles<'_> {
         let mut state = [0.0; 6];
         for (value, key) in state.iter_mut().zip(&STATE[1..]) {
             let unit = if key.ends_with("_DOT") { "km/s" } else { "km" };
-            *value = 1e3 * rep.number(self.required(key, &STATE)?, Some(unit))?;
+            *value = rep.si_number(self.required(key, &STATE)?, Some(unit), 1e3)?;
         }
         for (key, unit) in KEPLER {
             self.number(key, unit)?;
         }
-        let gm_m3_s2 = self.positive("GM", Some("km**3/s**2"))?.map(|gm| gm * 1e9);
+        let gm_m3_s2 = match (self.positive("GM", Some("km**3/s**2"))?, self.map.get("GM")) {
+            (Some(_), Some(item)) => Some(rep.si_number(item, None, 1e9)?),
+            _ => None,
+        };
         let spacecraft = Spacecraft {
             mass_kg: self.positive("MASS", Some("kg"))?,
             srp_area_m2: self.non_negative("SOLAR_RAD_AREA", Some("m**2"))?,
@@ -331,7 +334,7 @@ fn maneuver(block: &Block<'_>, rep: Reporter<'_>, system: TimeSystem) -> Result<
     };
     let mut dv_m_s = [0.0; 3];
     for (dv, key) in dv_m_s.iter_mut().zip(["MAN_DV_1", "MAN_DV_2", "MAN_DV_3"]) {
-        *dv = 1e3 * rep.number(required(key)?, Some("km/s"))?;
+        *dv = rep.si_number(required(key)?, Some("km/s"), 1e3)?;
     }
     Ok(Maneuver {
         epoch: rep.epoch(start, system)?,

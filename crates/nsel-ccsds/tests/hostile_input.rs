@@ -83,3 +83,37 @@ fn xml_with_a_doctype_or_unknown_entity_is_refused() {
         "GEO&SAT-1"
     );
 }
+
+/// Found by the `ccsds_mutations` fuzz target (issue 17): a finite number in km whose value in m
+/// overflows (`Y = 1e308`) was read as an infinite position. It is now an error at its line.
+#[test]
+fn numbers_that_overflow_in_si_units_are_refused() {
+    let overflow = |text: &str, err: nsel_ccsds::Error| {
+        let shown = err.to_string();
+        assert!(shown.contains("overflows"), "{text}: {shown}");
+    };
+    for (file, from, to) in [
+        ("gcrf.opm", "Y = 0.0", "Y = 1e308"),
+        ("gcrf.opm", "Y_DOT = 3.0746599", "Y_DOT = -1.7e306"),
+        (
+            "geo_maneuvers_no_delta_mass.opm",
+            "MAN_DV_2 = 0.0012 [km/s]",
+            "MAN_DV_2 = 1e306 [km/s]",
+        ),
+        (
+            "keplerian_user_defined.opm",
+            "GM = 398600.4415 [km**3/s**2]",
+            "GM = 1e300 [km**3/s**2]",
+        ),
+    ] {
+        let text = example(file);
+        assert!(parse_opm(&text, None).is_ok());
+        let bad = text.replacen(from, to, 1);
+        assert_ne!(bad, text);
+        overflow(to, parse_opm(&bad, None).unwrap_err());
+    }
+    let oem = example("geo_ephemeris.oem");
+    let bad = oem.replacen(" 42164.137 0.0", " 42164.137 2e306", 1);
+    assert_ne!(bad, oem);
+    overflow("OEM line", parse_oem(&bad, None).unwrap_err());
+}

@@ -3,7 +3,7 @@
 
 use super::{Line, lex};
 use crate::error::{Problem, Result};
-use crate::items::{Item, Reporter, parse_number};
+use crate::items::{Item, Reporter, overflow, parse_number};
 use crate::oem::{Interpolation, InterpolationMethod, Oem, OemMetadata, OemSegment, OemState};
 use crate::opm::Header;
 use crate::time::{Epoch, TimeSystem};
@@ -294,16 +294,17 @@ fn data_line(line: usize, text: &str, system: TimeSystem, rep: Reporter<'_>) -> 
     })?;
     let mut values = [0.0; 9];
     for (value, text) in values.iter_mut().zip(&fields[1..]) {
-        *value = 1e3
-            * parse_number(text).ok_or_else(|| {
-                rep.error(
-                    line,
-                    DATA_LINE,
-                    Problem::BadNumber {
-                        text: text.to_string(),
-                    },
-                )
-            })?;
+        let problem = match parse_number(text).map(|x| 1e3 * x) {
+            Some(x) if x.is_finite() => {
+                *value = x;
+                continue;
+            }
+            Some(_) => overflow(text),
+            None => Problem::BadNumber {
+                text: text.to_string(),
+            },
+        };
+        return Err(rep.error(line, DATA_LINE, problem));
     }
     Ok(OemState {
         epoch,
