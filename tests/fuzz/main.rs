@@ -11,4 +11,5 @@ mod bytes;
 mod mutate;
 mod parsers;
 mod planner;
+mod regressions;
 mod solver;

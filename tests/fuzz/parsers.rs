@@ -46,7 +46,9 @@ fn check_scenario(text: &str, json: bool) -> Option<Scenario> {
     let config = &scenario.config;
     let burns = burn_count(config.burn_spacing).expect("a validated spacing");
     if burns.saturating_mul(config.revolutions) <= MAX_PLANNED_BURNS {
-        let initial = scenario.initial_state().expect("a validated initial state");
+        let initial = scenario
+            .initial_state()
+            .unwrap_or_else(|e| panic!("{e:?}: the state of a validated scenario\n{text}"));
         match scenario.plan() {
             Ok(plan) => {
                 if let Err(broken) = check_plan(&initial, config, &plan) {
@@ -121,7 +123,9 @@ fn scenario_mutations() {
                 let seed = SCENARIOS[b.below(SCENARIOS.len())];
                 let text = mutate(seed, &mut b);
                 let from_toml = check_scenario(&text, false);
-                if let Ok(value) = toml::from_str::<serde_json::Value>(&text) {
+                // JSON has no NaN or infinity: only mutants without them translate.
+                let value = toml::from_str::<toml::Value>(&text).ok().filter(all_finite);
+                if let Some(value) = value {
                     let json = serde_json::to_string(&value).expect("JSON of a TOML value");
                     let from_json = check_scenario(&json, true);
                     assert_eq!(from_toml, from_json, "TOML and JSON disagree on\n{text}");
@@ -129,6 +133,16 @@ fn scenario_mutations() {
             })
         });
     COUNT.report();
+}
+
+/// Whether every float in a TOML value is finite.
+fn all_finite(value: &toml::Value) -> bool {
+    match value {
+        toml::Value::Float(x) => x.is_finite(),
+        toml::Value::Array(items) => items.iter().all(all_finite),
+        toml::Value::Table(table) => table.values().all(all_finite),
+        _ => true,
+    }
 }
 
 /// Checks a message reader on `text`: no panic, an error that names something, finite states.

@@ -299,7 +299,8 @@ impl Builder {
             argp: self.required("initial.argp_deg", t.argp_deg)? * DEG,
             f: self.required("initial.f_deg", t.f_deg)? * DEG,
         };
-        c.to_nonsingular()
+        // The state itself, not only the elements: a valid orbit can still overflow in m and m/s.
+        CartesianState::from_classical(&c, mu)
             .map_err(|e| self.value_error("initial", e.to_string()))?;
         Ok(Initial::Classical(c))
     }
