@@ -12,7 +12,7 @@ use nsel::plan::{Plan, PlanConfig, SolverKind, Strategy, TargetElements, plan};
 use nsel::{CartesianState, ClassicalElements, Error, MU_EARTH};
 
 /// The sweep's seed; case k draws from its own stream, so a case is reproduced from its id.
-const SEED: u64 = 0x6e73_656c_2d31_37;
+const SEED: u64 = 0x006e_7365_6c2d_3137;
 /// Number of cases (each planned twice).
 const CASES: usize = 300;
 /// Largest duality gap of a plan's solves, relative to their cost.
