@@ -2,7 +2,11 @@
 
 use std::path::Path;
 
+use nalgebra::{DMatrix, Vector5};
+use nsel::plan::{SolverKind, solve_impulses};
 use nsel_scenario::{Scenario, ScenarioError};
+
+use crate::common::invariants::check_solution;
 
 /// `scenario_mutations`: valid elements whose Cartesian state overflows (a = 1.7e308 m, apoapsis
 /// radius 2.6e308 m) passed validation, and `Scenario::initial_state` then failed on a scenario
@@ -21,4 +25,41 @@ fn scenario_whose_state_overflows_is_refused() {
     // The same orbit at an ordinary size is accepted.
     let ordinary = text.replace("1.7e305", "42164");
     assert!(Scenario::parse(&ordinary, false, Path::new("ok.toml")).is_ok());
+}
+
+/// `solve_impulses_arbitrary` (release run, 2.6e5 executions in): two burns half an orbit apart
+/// (the physical B of an eccentric orbit, columns per burn as printed), a unit change in a and
+/// round-off in zeta and psi. Clarabel returns lower bound 1.29379898117e-5 above its cost
+/// 1.29379897954e-5 m/s (1.3e-9 relative): the certificate is not a bound on that plan. The
+/// structured solver fails on the same problem with `NumericalError`.
+#[test]
+#[ignore = "issue 17: Clarabel's lower bound exceeds its cost by 1.3e-9; structured: NumericalError"]
+fn two_opposite_burns_solve_with_a_valid_certificate() {
+    #[rustfmt::skip]
+    let b = DMatrix::from_column_slice(5, 6, &[
+        -20596.441283369582, -0.00021682282640293827, 0.000395641345766199, 0.0, 0.0,
+        75815.49323411318, 0.0008501859370618087, 0.00032616361450819143, 0.0, 0.0,
+        0.0, -0.0001281584992427522, -1.2297225128997488e-5, 0.00023492964488380915, 0.0002393311915456815,
+        20596.44128336958, 0.00021682282640293833, -0.00039564134576619895, 0.0, 0.0,
+        93507.45131220538, -0.0007435241594557202, -0.0005207916891162814, 0.0, 0.0,
+        0.0, 0.00010391043383047179, 9.970544330772296e-6, -0.00019048008102276402, -0.00019404883866164607,
+    ]);
+    let de = Vector5::new(
+        -1.0,
+        0.0,
+        0.0,
+        2.2301752818748355e-18,
+        -4.2396368808113034e-26,
+    );
+    let broken: Vec<String> = [SolverKind::Structured, SolverKind::Clarabel]
+        .into_iter()
+        .filter_map(|solver| {
+            let outcome = solve_impulses(&b, &de, solver).map_err(|e| format!("{e:?}"));
+            outcome
+                .and_then(|sol| check_solution(&b, &de, &Vector5::zeros(), &sol))
+                .err()
+                .map(|e| format!("{solver}: {e}"))
+        })
+        .collect();
+    assert!(broken.is_empty(), "{}", broken.join("\n"));
 }
