@@ -2,7 +2,7 @@
 # A long random-engine run of every fuzz target (tests/fuzz/), release build, one thread, niced:
 # the run issue 17 asks for before it is resolved. Usage: scripts/fuzz-long.sh [SCALE], where
 # SCALE multiplies the per-target execution counts below (default 1: 10^7 executions in all).
-# Each target prints "fuzz target NAME: N executions"; the log of each is in target/fuzz-long/.
+# Each target's log is in target/fuzz-long/; the script prints bolero's count of random inputs run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scale=${1:-1}
@@ -29,5 +29,7 @@ for entry in "${targets[@]}"; do
     BOLERO_RANDOM_ITERATIONS=$count BOLERO_RANDOM_TEST_TIME_MS=86400000 \
         nice -n 19 cargo test --release --test fuzz -- --exact "$name" --nocapture \
         --test-threads=1 >"$log" 2>&1 || echo "FAILED: $name (see $log)"
-    echo "$name: $(grep -o '[0-9]* executions' "$log" || echo '? executions') in $(( $(date +%s) - start )) s"
+    # bolero's summary: inputs run and why it stopped (a failure stops a target early).
+    summary=$(grep -o 'rng inputs: [0-9]* | exit reason: [^|]*' "$log" | tail -1)
+    echo "$name: ${summary:-no summary} in $(( $(date +%s) - start )) s"
 done
