@@ -30,6 +30,6 @@ for entry in "${targets[@]}"; do
         nice -n 19 cargo test --release --test fuzz -- --exact "$name" --nocapture \
         --test-threads=1 >"$log" 2>&1 || echo "FAILED: $name (see $log)"
     # bolero's summary: inputs run and why it stopped (a failure stops a target early).
-    summary=$(grep -o 'rng inputs: [0-9]* | exit reason: [^|]*' "$log" | tail -1)
+    summary=$(grep -oE 'rng inputs: [0-9]+( \| exit reason: [^|]*)?' "$log" | tail -1)
     echo "$name: ${summary:-no summary} in $(( $(date +%s) - start )) s"
 done

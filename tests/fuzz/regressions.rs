@@ -51,15 +51,40 @@ fn two_opposite_burns_solve_with_a_valid_certificate() {
         2.2301752818748355e-18,
         -4.2396368808113034e-26,
     );
+    assert_both_certified(&b, &de);
+}
+
+/// Both back ends solve `B dv = de` with a solution that meets [`check_solution`].
+fn assert_both_certified(b: &DMatrix<f64>, de: &Vector5<f64>) {
     let broken: Vec<String> = [SolverKind::Structured, SolverKind::Clarabel]
         .into_iter()
         .filter_map(|solver| {
-            let outcome = solve_impulses(&b, &de, solver).map_err(|e| format!("{e:?}"));
+            let outcome = solve_impulses(b, de, solver).map_err(|e| format!("{e:?}"));
             outcome
-                .and_then(|sol| check_solution(&b, &de, &Vector5::zeros(), &sol))
+                .and_then(|sol| check_solution(b, de, &Vector5::zeros(), &sol))
                 .err()
                 .map(|e| format!("{solver}: {e}"))
         })
         .collect();
     assert!(broken.is_empty(), "{}", broken.join("\n"));
+}
+
+/// `solve_impulses_arbitrary`, second instance of the same defect, minimised: one burn (an
+/// orbit's B with one entry overwritten) and a change in a alone, which lies 5.1e-10 (relative)
+/// outside the range of B, inside the 1e-8 that `check_reachable` accepts. Clarabel's lower bound
+/// 1.23529233761e-2 exceeds its cost 1.23529233755e-2 m/s (4.8e-11 relative); the structured
+/// solver fails with `NumericalError`. Suspected cause of both instances: the primal is projected
+/// onto the range of B, but the dual's component along the unreachable direction still adds to
+/// `p . de`, so the bound is not one on the projected problem.
+#[test]
+#[ignore = "issue 17: de just outside range(B): Clarabel's bound exceeds its cost; structured fails"]
+fn one_burn_solves_with_a_valid_certificate() {
+    #[rustfmt::skip]
+    let b = DMatrix::from_column_slice(5, 3, &[
+        -93823.80102886302, 4.5114143180302516e-5, 0.0002863476815391762, 0.0, 0.0,
+        82427.63016348805, 0.0005213438880336254, -0.00041616544899067317, 0.0, 0.0,
+        0.0, 1643762.3393721879, 0.00031806700907368235, 0.0002929721449736176, 0.00019708285457767827,
+    ]);
+    let de = Vector5::new(377.6401225477457, 0.0, 0.0, 0.0, 0.0);
+    assert_both_certified(&b, &de);
 }
