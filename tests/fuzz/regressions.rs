@@ -69,6 +69,31 @@ fn assert_both_certified(b: &DMatrix<f64>, de: &Vector5<f64>) {
     assert!(broken.is_empty(), "{}", broken.join("\n"));
 }
 
+/// `solve_impulses_arbitrary` (debug run), the same defect at a larger size: two burns half an
+/// orbit apart, a change in xi with round-off in a and psi. Clarabel's lower bound
+/// 8.05493057520 exceeds its cost 8.05493043484 m/s (1.7e-8 relative).
+#[test]
+#[ignore = "issue 17: de just outside range(B): Clarabel's bound exceeds its cost by 1.7e-8"]
+fn two_opposite_burns_change_xi_with_a_valid_certificate() {
+    #[rustfmt::skip]
+    let b = DMatrix::from_column_slice(5, 6, &[
+        -4785.634835537556, 9.901802480207312e-5, 7.331831828401688e-5, 0.0, 0.0,
+        3828.849164346127, 2.2875138399994197e-5, -0.00028967577814982315, 0.0, 0.0,
+        0.0, -0.00017958554432746514, -0.00020521296475610871, 0.00026783292601210133, -0.00035323515693850264,
+        4785.634835537554, -9.901802480207311e-5, -7.331831828401688e-5, 0.0, 0.0,
+        47756.14818407291, -0.00015655921464138351, 0.00019068883439929768, 0.0, 0.0,
+        0.0, 1.4398270955114043e-5, 1.6452949379227066e-5, -2.1473504751537373e-5, 2.832062858689102e-5,
+    ]);
+    let de = Vector5::new(
+        -1.508640553802252e-20,
+        -0.0007085221135057509,
+        0.0,
+        0.0,
+        6.905751856975257e-12,
+    );
+    assert_both_certified(&b, &de);
+}
+
 /// `solve_impulses_arbitrary`, second instance of the same defect, minimised: one burn (an
 /// orbit's B with one entry overwritten) and a change in a alone, which lies 5.1e-10 (relative)
 /// outside the range of B, inside the 1e-8 that `check_reachable` accepts. Clarabel's lower bound
