@@ -1,6 +1,8 @@
 //! Planning time on the paper's Example 3 orbit, swept over the number of burns per orbit N:
 //! building B, the single-orbit solve with each back end (and the structured solver's warm start),
-//! and the full 3-revolution feedback with exact execution (structured solver).
+//! the full 3-revolution feedback with exact execution (structured solver), the one-orbit plan of
+//! Example 3 at N = 72, and feedback over 100, 400 and 1600 revolutions at N = 12 (the time should
+//! grow linearly in the revolutions).
 //! Run with `cargo bench -p nsel --bench planning`.
 
 use std::f64::consts::PI;
@@ -100,11 +102,43 @@ fn bench_feedback(c: &mut Criterion) {
     g.finish();
 }
 
+/// One correction orbit of Example 3 at N = 72 (5 deg), feedback with exact execution: the plan a
+/// Monte Carlo or fleet run repeats.
+fn bench_plan_one_orbit(c: &mut Criterion) {
+    let mut g = c.benchmark_group("plan_one_orbit");
+    let s = paper_example(3).unwrap();
+    let init = CartesianState::from_classical(&s.initial, MU_EARTH).unwrap();
+    let target = s.target_elements().unwrap();
+    let cfg = PlanConfig::new(5.0 * PI / 180.0, 1);
+    g.bench_function(BenchmarkId::from_parameter(72), |b| {
+        b.iter(|| plan(black_box(&init), &target, &cfg).unwrap())
+    });
+    g.finish();
+}
+
+/// Feedback at N = 12 (30 deg) over many revolutions: the time per revolution should stay flat.
+fn bench_revolutions(c: &mut Criterion) {
+    let mut g = c.benchmark_group("revolutions");
+    g.sample_size(10);
+    let s = paper_example(3).unwrap();
+    let init = CartesianState::from_classical(&s.initial, MU_EARTH).unwrap();
+    let target = s.target_elements().unwrap();
+    for revolutions in [100, 400, 1600] {
+        let cfg = PlanConfig::new(30.0 * PI / 180.0, revolutions);
+        g.bench_with_input(BenchmarkId::from_parameter(revolutions), &cfg, |b, cfg| {
+            b.iter(|| plan(black_box(&init), &target, cfg).unwrap())
+        });
+    }
+    g.finish();
+}
+
 criterion_group!(
     benches,
     bench_control_matrix,
     bench_solve,
     bench_warm_start,
-    bench_feedback
+    bench_feedback,
+    bench_plan_one_orbit,
+    bench_revolutions
 );
 criterion_main!(benches);
