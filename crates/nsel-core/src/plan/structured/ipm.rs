@@ -1,0 +1,286 @@
+//! The primal-dual interior-point method on a restricted SOCP (Nesterov-Todd scaling, Mehrotra
+//! predictor-corrector), whose Newton systems are the 5 x 5 normal equations of [`super::kkt`].
+
+use alloc::vec::Vec;
+
+use nalgebra::{Cholesky, Const, Matrix5, Vector3, Vector4, Vector5};
+
+use super::kkt::{cholesky, gram, unpack};
+use super::soc::{Scaling, cone_step, det, jordan, jordan_solve, lift, tail};
+use super::working_set::{Member, Restricted, Restriction, regularize};
+use crate::{Error, Result, SolverStatus};
+
+/// Fraction of the step to the cone boundary taken by the interior-point method.
+pub(super) const STEP_FRACTION: f64 = 0.99;
+/// A numerical failure of the interior-point method within this factor of its tolerances ends
+/// it at the current iterate instead of failing the solve.
+pub(super) const NEAR_CONVERGED: f64 = 10.0;
+/// Iterative-refinement passes of each interior-point Newton solve.
+pub(super) const REFINEMENTS: usize = 4;
+
+/// Stopping rule of the interior-point method.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Tolerance {
+    /// Duality gap relative to the cost.
+    pub(super) gap: f64,
+    /// `||B_S v - de'||_inf`.
+    pub(super) feas: f64,
+    /// Iteration cap.
+    pub(super) max_iter: u32,
+}
+
+/// Iterate and scratch of one member in the interior-point method.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct ConeIterate {
+    /// Primal (t, v).
+    pub(super) x: Vector4<f64>,
+    /// Dual slack `(1, -block^T p)`.
+    pub(super) s: Vector4<f64>,
+    /// `det x`, `det s` of the current iterate.
+    pub(super) det_x: f64,
+    pub(super) det_s: f64,
+    /// Nesterov-Todd scaling of (x, s).
+    pub(super) w: Scaling,
+    /// `lambda = W s = W^-1 x`.
+    pub(super) lambda: Vector4<f64>,
+    /// Newton direction of x.
+    pub(super) dx: Vector4<f64>,
+    /// Newton direction of s.
+    pub(super) ds: Vector4<f64>,
+}
+
+/// Primal-dual interior-point method (Nesterov-Todd scaling, Mehrotra predictor-corrector) for
+/// `min sum t_j  s.t.  sum_j block_j v_j = de, ||v_j|| <= t_j` over the members, infeasible start
+/// in the primal. The dual slack `s_j = (1, -block_j^T p)` moves with p (`ds = (0, -block^T dp)`),
+/// so the dual iterates stay feasible.
+pub(super) struct Ipm {
+    pub(super) cones: Vec<ConeIterate>,
+    pub(super) p: Vector5<f64>,
+    /// `de - A x`, updated with each step.
+    pub(super) residual: Vector5<f64>,
+    pub(super) iterations: u32,
+}
+
+impl Ipm {
+    /// Starts from the least-norm `v` of `sum_j block_j v_j = de`, lifted into the cone interior as
+    /// `x_j = (||v_j|| + delta, v_j)` with `delta` the largest `||v_j||`, and p = 0 (`s_j = e`).
+    pub(super) fn new(r: &Restriction) -> Result<Self> {
+        let (members, de) = (r.members, &r.de);
+        let q = cholesky(regularize(unpack(&gram(members)), &r.null))?.solve(de);
+        let v: Vec<Vector3<f64>> = members.iter().map(|m| m.block.tr_mul(&q)).collect();
+        let delta = v
+            .iter()
+            .map(|vj| vj.norm())
+            .fold(f64::MIN_POSITIVE, f64::max);
+        let e = Vector4::new(1.0, 0.0, 0.0, 0.0);
+        let cones: Vec<ConeIterate> = v
+            .iter()
+            .map(|vj| ConeIterate {
+                x: lift(vj.norm() + delta, vj),
+                s: e,
+                det_x: 0.0,
+                det_s: 1.0,
+                w: Scaling::identity(),
+                lambda: e,
+                dx: Vector4::zeros(),
+                ds: Vector4::zeros(),
+            })
+            .collect();
+        Ok(Self {
+            residual: residual(members, &cones, de),
+            cones,
+            p: Vector5::zeros(),
+            iterations: 0,
+        })
+    }
+
+    /// Iterates until the residual and the relative gap meet `tol`. A numerical failure within
+    /// [`NEAR_CONVERGED`] times the tolerances ends the solve at the current iterate.
+    pub(super) fn run(&mut self, r: &Restriction, tol: Tolerance) -> Result<()> {
+        loop {
+            let gap: f64 = self.cones.iter().map(|c| c.x.dot(&c.s)).sum();
+            let cost: f64 = self.cones.iter().map(|c| c.x[0]).sum();
+            if self.converged(r, tol, gap / cost, 1.0) {
+                return Ok(());
+            }
+            if self.iterations >= tol.max_iter {
+                return Err(Error::Solver {
+                    status: SolverStatus::MaxIterations,
+                });
+            }
+            self.iterations += 1;
+            if let Err(e) = self.step(r, tol.feas, gap) {
+                return if self.converged(r, tol, gap / cost, NEAR_CONVERGED) {
+                    Ok(())
+                } else {
+                    Err(e)
+                };
+            }
+        }
+    }
+
+    /// Whether the relative gap and the residual are within `factor` times `tol`; the residual,
+    /// updated with each step, is recomputed before it is trusted.
+    pub(super) fn converged(
+        &mut self,
+        r: &Restriction,
+        tol: Tolerance,
+        relative_gap: f64,
+        factor: f64,
+    ) -> bool {
+        let within = |r: &Vector5<f64>| r.amax() <= factor * tol.feas;
+        if !(relative_gap <= factor * tol.gap && within(&self.residual)) {
+            return false;
+        }
+        self.residual = residual(r.members, &self.cones, &r.de);
+        within(&self.residual)
+    }
+
+    /// One predictor-corrector step; the iterate is unchanged if it fails.
+    pub(super) fn step(&mut self, r: &Restriction, tol_feas: f64, gap: f64) -> Result<()> {
+        let (members, de) = (r.members, &r.de);
+        let normal = scale(members, &mut self.cones, &r.null)?;
+        let sigma = predict(members, &mut self.cones, &normal, de, gap);
+        let (dp, error) = correct(
+            members,
+            &mut self.cones,
+            &normal,
+            &self.residual,
+            sigma * gap,
+            tol_feas,
+        );
+        let alpha = (STEP_FRACTION * max_step(&self.cones)).min(1.0);
+        for c in &mut self.cones {
+            c.x += c.dx * alpha;
+            c.s += c.ds * alpha;
+        }
+        self.p += dp * alpha;
+        self.residual = self.residual * (1.0 - alpha) + error * alpha;
+        Ok(())
+    }
+
+    /// The current iterate as a restricted solution.
+    pub(super) fn restricted(&self) -> Restricted {
+        Restricted {
+            x: self.cones.iter().map(|c| c.x).collect(),
+            dual: self.p,
+        }
+    }
+}
+
+/// `de - A x`.
+pub(super) fn residual(
+    members: &[Member],
+    cones: &[ConeIterate],
+    de: &Vector5<f64>,
+) -> Vector5<f64> {
+    members
+        .iter()
+        .zip(cones)
+        .fold(*de, |r, (m, c)| r - m.block * tail(&c.x))
+}
+
+/// `ds = -A^T dp = (0, -block^T dp)`.
+pub(super) fn dual_direction(m: &Member, dp: &Vector5<f64>) -> Vector4<f64> {
+    lift(0.0, &-m.block.tr_mul(dp))
+}
+
+/// Computes the scalings and factors the normal matrix `sum block W^2 block^T`.
+pub(super) fn scale(
+    members: &[Member],
+    cones: &mut [ConeIterate],
+    null: &Matrix5<f64>,
+) -> Result<Cholesky<f64, Const<5>>> {
+    let mut normal = [0.0; 15];
+    for (m, c) in members.iter().zip(cones.iter_mut()) {
+        c.det_x = det(&c.x);
+        c.det_s = det(&c.s);
+        c.w = Scaling::new(&c.x, c.det_x, &c.s, c.det_s)?;
+        c.lambda = c.w.apply(&c.s);
+        c.w.add_normal_term(m, &mut normal);
+    }
+    cholesky(regularize(unpack(&normal), null))
+}
+
+/// The affine-scaling (predictor) direction, `lambda o (W ds + W^-1 dx) = -lambda o lambda`: then
+/// `W u = -x`, so `M dp = r_p + A x = de`. Leaves it in `dx`, `ds`; returns Mehrotra's centring
+/// weight sigma.
+pub(super) fn predict(
+    members: &[Member],
+    cones: &mut [ConeIterate],
+    normal: &Cholesky<f64, Const<5>>,
+    de: &Vector5<f64>,
+    gap: f64,
+) -> f64 {
+    let dp = normal.solve(de);
+    let (mut step, mut quadratic) = (f64::INFINITY, 0.0);
+    for (m, c) in members.iter().zip(cones.iter_mut()) {
+        c.ds = dual_direction(m, &dp);
+        c.dx = -c.x - c.w.apply_square(&c.ds);
+        step = step.min(c.step());
+        quadratic += c.dx.dot(&c.ds);
+    }
+    // The gap after a step a along it, (x + a dx) . (s + a ds): the linear term
+    // x . ds + dx . s is -x . s for this direction.
+    let a = step.min(1.0);
+    let ratio = ((1.0 - a) + a * a * quadratic / gap).clamp(0.0, 1.0);
+    ratio * ratio * ratio
+}
+
+/// The combined (corrector) direction,
+/// `lambda o (W ds + W^-1 dx) = sigma mu e - lambda o lambda - (W^-1 dx_a) o (W ds_a)`, with the
+/// affine direction in `dx`, `ds` on entry and `centring = sigma x . s`. Solves
+/// `M dp = r_p - sum block (W u)_v`, `ds = (0, -block^T dp)`, `dx = W u - W^2 ds`, refining dp
+/// until `||r_p - A dx||_inf` is a tenth of `max(tol_feas, ||r_p||_inf)`. Returns dp and
+/// `r_p - A dx`.
+pub(super) fn correct(
+    members: &[Member],
+    cones: &mut [ConeIterate],
+    normal: &Cholesky<f64, Const<5>>,
+    residual: &Vector5<f64>,
+    centring: f64,
+    tol_feas: f64,
+) -> (Vector5<f64>, Vector5<f64>) {
+    let mu = centring / cones.len() as f64;
+    let mut error = *residual;
+    for (m, c) in members.iter().zip(cones.iter_mut()) {
+        let w_ds = c.w.apply(&c.ds);
+        let winv_dx = -c.lambda - w_ds;
+        let mut r = -jordan(&c.lambda, &c.lambda) - jordan(&winv_dx, &w_ds);
+        r[0] += mu;
+        c.dx = c.w.apply(&jordan_solve(&c.lambda, c.w.det_lambda, &r));
+        c.ds = Vector4::zeros();
+        error -= m.block * tail(&c.dx);
+    }
+    let mut dp = Vector5::zeros();
+    for _ in 0..=REFINEMENTS {
+        let delta = normal.solve(&error);
+        dp += delta;
+        for (m, c) in members.iter().zip(cones.iter_mut()) {
+            let dds = dual_direction(m, &delta);
+            let ddx = -c.w.apply_square(&dds);
+            c.ds += dds;
+            c.dx += ddx;
+            error -= m.block * tail(&ddx);
+        }
+        if error.amax() <= 0.1 * tol_feas.max(residual.amax()) {
+            break;
+        }
+    }
+    (dp, error)
+}
+
+/// Largest step keeping every x_j + a dx_j and s_j + a ds_j in the cone.
+pub(super) fn max_step(cones: &[ConeIterate]) -> f64 {
+    cones
+        .iter()
+        .map(ConeIterate::step)
+        .fold(f64::INFINITY, f64::min)
+}
+
+impl ConeIterate {
+    /// Largest step to the cone boundary along (dx, ds).
+    pub(super) fn step(&self) -> f64 {
+        cone_step(&self.x, &self.dx, self.det_x).min(cone_step(&self.s, &self.ds, self.det_s))
+    }
+}

@@ -1,0 +1,208 @@
+//! The working set S of burns, its trust region, and the restricted problem it defines (with the
+//! span logic: the dual confined to the span of S, or the trust region joining S).
+
+use alloc::vec;
+use alloc::vec::Vec;
+
+use nalgebra::{DMatrix, Matrix5, Matrix5x3, SymmetricEigen, Vector4, Vector5};
+
+use super::grids::Grid;
+use super::kkt::{cholesky, gram, pack, unpack};
+
+/// Initial trust-region radius R on the scaled dual (the scaled problem has unit-size data).
+pub(super) const TRUST_RADIUS: f64 = 1e6;
+/// Factor by which R grows when it binds.
+pub(super) const TRUST_GROWTH: f64 = 1e3;
+/// Largest R tried before the dual is declared unbounded.
+pub(super) const TRUST_RADIUS_MAX: f64 = 1e15;
+/// Eigenvalues of the Gram matrix of S below this fraction of the largest are directions S does
+/// not span.
+pub(super) const SPAN_RATIO: f64 = 1e-10;
+/// The burns of S surely span the element space when the Cholesky pivots of their Gram matrix
+/// stay above this ratio (squared) of the largest.
+pub(super) const SPAN_PIVOT: f64 = 1e-8;
+/// de counts as in the span of S when its part outside is below this fraction of it.
+pub(super) const SPAN_RESIDUAL: f64 = 1e-12;
+/// A trust-region constraint counts as binding above this fraction of R.
+pub(super) const TRUST_BINDING: f64 = 0.5;
+/// Members whose weight `t_j` exceeds this fraction of the cost count as active (for the ladders
+/// and the seeding windows).
+pub(super) const ACTIVE_WEIGHT: f64 = 1e-6;
+
+/// The 15 entries (three columns) of burn j's block of B'.
+pub(super) fn block_entries(b: &DMatrix<f64>, j: usize) -> &[f64] {
+    &b.as_slice()[15 * j..15 * j + 15]
+}
+
+/// One second-order cone of the restricted problem: a burn or half of the trust region.
+#[derive(Debug, Clone)]
+pub(super) struct Member {
+    /// Its 5 x 3 column block (`B'_j`, or `E_k / R` for the trust region).
+    pub(super) block: Matrix5x3<f64>,
+    /// `block block^T`, upper triangle packed as [`super::kkt::UPPER`].
+    pub(super) gram: [f64; 15],
+    /// The burn index, `None` for the trust region.
+    pub(super) burn: Option<usize>,
+}
+
+impl Member {
+    /// A member with the given block.
+    pub(super) fn new(block: Matrix5x3<f64>, burn: Option<usize>) -> Self {
+        Self {
+            block,
+            gram: pack(&(block * block.transpose())),
+            burn,
+        }
+    }
+
+    /// Trust-region half k (rows 0-2 or 2-4): `||p_rows|| <= radius`.
+    pub(super) fn trust(k: usize, radius: f64) -> Self {
+        let block = Matrix5x3::from_fn(|i, c| if i == 2 * k + c { 1.0 / radius } else { 0.0 });
+        Self::new(block, None)
+    }
+}
+
+/// The working set S, preceded by the two trust-region members.
+pub(super) struct WorkingSet {
+    pub(super) members: Vec<Member>,
+    pub(super) in_set: Vec<bool>,
+    pub(super) radius: f64,
+}
+
+impl WorkingSet {
+    /// An empty working set for N burns (only the trust region, radius [`TRUST_RADIUS`]).
+    pub(super) fn new(burns: usize) -> Self {
+        Self {
+            members: vec![
+                Member::trust(0, TRUST_RADIUS),
+                Member::trust(1, TRUST_RADIUS),
+            ],
+            in_set: vec![false; burns],
+            radius: TRUST_RADIUS,
+        }
+    }
+
+    /// Adds the grid points not yet in S, in the given order; returns how many were added.
+    pub(super) fn insert(&mut self, b: &DMatrix<f64>, grid: Grid, points: &[usize]) -> usize {
+        let before = self.members.len();
+        for j in points.iter().map(|&k| grid.burn(k)) {
+            if !self.in_set[j] {
+                self.in_set[j] = true;
+                let block = Matrix5x3::from_column_slice(block_entries(b, j));
+                self.members.push(Member::new(block, Some(j)));
+            }
+        }
+        self.members.len() - before
+    }
+
+    /// The restricted problem of S. When the burns of S do not span the element space (Gram
+    /// eigenvalues below [`SPAN_RATIO`] of the largest) but de lies in their span to
+    /// [`SPAN_RESIDUAL`], the dual is confined to the span (its other directions are irrelevant);
+    /// otherwise the trust region joins the burns.
+    pub(super) fn restriction(&self, de: &Vector5<f64>) -> Restriction<'_> {
+        let burns = &self.members[2..];
+        let gram = unpack(&gram(burns));
+        // The common case, cheaply: Cholesky pivots well away from zero.
+        let spans = cholesky(gram).is_ok_and(|c| {
+            let d = c.l_dirty().diagonal();
+            d.min() * d.min() > SPAN_PIVOT * d.max() * d.max()
+        });
+        if spans {
+            return Restriction {
+                members: burns,
+                de: *de,
+                null: Matrix5::zeros(),
+            };
+        }
+        let eigen = SymmetricEigen::new(gram);
+        let top = eigen.eigenvalues.amax();
+        let mut null = Matrix5::zeros();
+        for (k, &l) in eigen.eigenvalues.iter().enumerate() {
+            if l <= SPAN_RATIO * top {
+                let u = eigen.eigenvectors.column(k);
+                null += u * u.transpose();
+            }
+        }
+        let off = null * de;
+        if off.amax() <= SPAN_RESIDUAL * de.amax() {
+            Restriction {
+                members: burns,
+                de: de - off,
+                null,
+            }
+        } else {
+            Restriction {
+                members: &self.members,
+                de: *de,
+                null: Matrix5::zeros(),
+            }
+        }
+    }
+
+    /// The members a restricted solution belongs to (its cones are the last members).
+    pub(super) fn solved(&self, restricted: &Restricted) -> &[Member] {
+        &self.members[self.members.len() - restricted.x.len()..]
+    }
+
+    /// The burns whose weight exceeds [`ACTIVE_WEIGHT`] times the cost.
+    pub(super) fn active_burns(&self, restricted: &Restricted) -> Vec<usize> {
+        let x = &restricted.x;
+        let cost: f64 = x.iter().map(|xj| xj[0]).sum();
+        self.solved(restricted)
+            .iter()
+            .zip(x)
+            .filter(|(_, xj)| xj[0] > ACTIVE_WEIGHT * cost)
+            .filter_map(|(m, _)| m.burn)
+            .collect()
+    }
+
+    /// Whether the restricted solution used the trust region and its dual presses against it.
+    pub(super) fn trust_binds(&self, restricted: &Restricted) -> bool {
+        restricted.x.len() == self.members.len()
+            && self.members[..2]
+                .iter()
+                .any(|m| m.block.tr_mul(&restricted.dual).norm() > TRUST_BINDING)
+    }
+
+    /// Enlarges the trust region; false once it is as large as allowed.
+    pub(super) fn grow_trust(&mut self) -> bool {
+        self.radius *= TRUST_GROWTH;
+        self.members[0] = Member::trust(0, self.radius);
+        self.members[1] = Member::trust(1, self.radius);
+        self.radius <= TRUST_RADIUS_MAX
+    }
+
+    /// The scaled primal v (3N values) of a restricted solution.
+    pub(super) fn primal(&self, restricted: &Restricted) -> Vec<f64> {
+        let mut v = vec![0.0; 3 * self.in_set.len()];
+        for (m, xm) in self.solved(restricted).iter().zip(&restricted.x) {
+            if let Some(j) = m.burn {
+                v[3 * j..3 * j + 3].copy_from_slice(&xm.as_slice()[1..]);
+            }
+        }
+        v
+    }
+}
+
+/// The solution of a restricted SOCP.
+pub(super) struct Restricted {
+    /// Cone variables (t_j, v_j), one per member.
+    pub(super) x: Vec<Vector4<f64>>,
+    /// The dual p (equilibrated rows), strictly feasible for every member.
+    pub(super) dual: Vector5<f64>,
+}
+
+/// A restricted SOCP: the members, the target, and the projector onto the dual directions the
+/// members do not see (zero, or the complement of their span, where p stays zero).
+pub(super) struct Restriction<'a> {
+    pub(super) members: &'a [Member],
+    pub(super) de: Vector5<f64>,
+    pub(super) null: Matrix5<f64>,
+}
+
+/// `m + rho null` with rho the largest diagonal entry of m: the directions of `null` get a
+/// well-scaled curvature (the right-hand sides have no component there).
+pub(super) fn regularize(m: Matrix5<f64>, null: &Matrix5<f64>) -> Matrix5<f64> {
+    let rho = m.diagonal().amax().max(f64::MIN_POSITIVE);
+    m + null * rho
+}
