@@ -60,7 +60,9 @@ fn bench_solve(c: &mut Criterion) {
                 BenchmarkId::from_parameter(n),
                 &(b, de),
                 |bench, (b, de)| {
-                    bench.iter(|| solve_impulses(black_box(b), black_box(de), kind).unwrap())
+                    bench.iter(|| {
+                        solve_impulses(black_box(b), black_box(de.as_slice()), kind).unwrap()
+                    })
                 },
             );
         }

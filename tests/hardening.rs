@@ -62,7 +62,7 @@ fn change_in_an_immovable_row_is_unreachable() {
     let b = control_matrix(&n, std::f64::consts::PI, MU).unwrap();
     let de = Vector5::new(0.0, 0.0, 0.0, 1e-6, 0.0);
     for solver in [SolverKind::Structured, SolverKind::Clarabel] {
-        match solve_impulses(&b, &de, solver) {
+        match solve_impulses(&b, de.as_slice(), solver) {
             Err(Error::Unreachable { elements }) => {
                 assert_eq!(elements.to_string(), "zeta");
             }
@@ -83,7 +83,7 @@ fn change_in_an_immovable_row_is_unreachable() {
     // The same row with an exactly zero change is simply left out.
     let sol = solve_impulses(
         &b,
-        &Vector5::new(10.0, 0.0, 0.0, 0.0, 0.0),
+        Vector5::new(10.0, 0.0, 0.0, 0.0, 0.0).as_slice(),
         SolverKind::Structured,
     )
     .unwrap();

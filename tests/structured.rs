@@ -283,3 +283,70 @@ fn iteration_caps_are_reported() {
         })
     ));
 }
+
+/// Solves an M-row problem with both back ends and checks their agreement and certificates.
+fn both_back_ends<const M: usize>(b: &DMatrix<f64>, de: &nalgebra::SVector<f64, M>) -> f64 {
+    let problem = ImpulseProblem::<M>::new(b, de).unwrap();
+    let s = solve_structured(&problem, &StructuredOptions::default(), None).unwrap();
+    let c = solve_clarabel(&problem, &TIGHT)
+        .or_else(|_| solve_clarabel(&problem, &ClarabelOptions::default()))
+        .unwrap();
+    for x in [&s, &c] {
+        assert_eq!(x.dual.len(), M);
+        assert!(
+            x.relative_gap() <= 1e-9,
+            "{M} rows: gap {}",
+            x.relative_gap()
+        );
+        assert!(
+            x.constraint_residual <= 1e-10,
+            "{M} rows: {}",
+            x.constraint_residual
+        );
+    }
+    let d = disagreement(&s, &c);
+    assert!(d <= 1e-8, "{M} rows: {} vs {} ({d:.1e})", s.cost, c.cost);
+    // The runtime dispatch on the rows of B gives the same plan, bit for bit.
+    let dispatched =
+        nsel::plan::solve_impulses(b, de.as_slice(), nsel::plan::SolverKind::Structured).unwrap();
+    assert_eq!(dispatched, s);
+    // A warm start from its own dual gives the same plan.
+    let warm = solve_structured(&problem, &StructuredOptions::default(), Some(&s.dual)).unwrap();
+    assert!(disagreement(&s, &warm) <= 1e-10);
+    s.cost
+}
+
+/// Six rows: Example 3's first orbit (N = 72) with a sixth linear row, a drift-like weighting of
+/// the in-track burns (as the phase row of the mean longitude is); then three rows and one row
+/// (a, xi, eta; a alone). Both back ends agree, and a row more never costs less.
+#[test]
+fn six_three_and_one_row_problems_match_clarabel() {
+    let (b5, de5) = first_orbit(3);
+    let n = b5.ncols() / 3;
+    let sixth = |k: usize| {
+        let (j, axis) = (k / 3, k % 3);
+        let remaining = 1.0 - j as f64 / n as f64;
+        match axis {
+            1 => 3e-5 * remaining,
+            0 => 1e-5 * (j as f64 * 0.37).cos(),
+            _ => 0.0,
+        }
+    };
+    let b6 = DMatrix::from_fn(6, 3 * n, |i, k| if i < 5 { b5[(i, k)] } else { sixth(k) });
+    let five = both_back_ends::<5>(&b5, &de5);
+    for dl in [1e-4, -3e-4] {
+        let de6 = nalgebra::Vector6::new(de5[0], de5[1], de5[2], de5[3], de5[4], dl);
+        let six = both_back_ends::<6>(&b6, &de6);
+        assert!(six >= five * (1.0 - 1e-9), "{six} < {five}");
+    }
+    let b3 = b5.rows(0, 3).into_owned();
+    let three = both_back_ends::<3>(&b3, &nalgebra::Vector3::new(de5[0], de5[1], de5[2]));
+    let b1 = b5.rows(0, 1).into_owned();
+    let one = both_back_ends::<1>(&b1, &nalgebra::Vector1::new(de5[0]));
+    assert!(one <= three * (1.0 + 1e-9) && three <= five * (1.0 + 1e-9));
+    // Rows the dispatch does not cover, and a de of the wrong length.
+    let kind = nsel::plan::SolverKind::Structured;
+    let seven = DMatrix::from_element(7, 3, 1.0);
+    assert!(nsel::plan::solve_impulses(&seven, &[1.0; 7], kind).is_err());
+    assert!(nsel::plan::solve_impulses(&b5, &[1.0; 6], kind).is_err());
+}

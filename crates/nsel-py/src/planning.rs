@@ -742,7 +742,7 @@ pub(crate) fn solve_impulses<'py>(
     let de = nsel_core::nalgebra::Vector5::from(vector::<5>(de, "de")?);
     let kind = parse_solver(solver)?;
     let solution = py
-        .detach(move || nsel_core::plan::solve_impulses(&b, &de, kind))
+        .detach(move || nsel_core::plan::solve_impulses(&b, de.as_slice(), kind))
         .py()?;
     let n = solution.dv.len();
     let dv = matrix_out(py, n, 3, |i, j| solution.dv[i][j]);

@@ -6,9 +6,9 @@ use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
     DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus as ClarabelStatus, SupportedConeT,
 };
-use nalgebra::Vector5;
+use nalgebra::SVector;
 
-use crate::plan::problem::{Cone, ConicProgram, ImpulseProblem, ImpulseSolution};
+use crate::plan::problem::{ConeSpec, ConicProgram, ImpulseProblem, ImpulseSolution};
 use crate::{Error, Result, SolverStatus};
 
 /// Tolerances of the Clarabel solve.
@@ -71,8 +71,8 @@ pub const ALMOST_SOLVED_ACCEPT: f64 = 1e-8;
 /// [`Error::Infeasible`] if de is outside the range of B; [`Error::Solver`] carrying the status for
 /// any termination other than solved (or an `AlmostSolved` whose certificate does not check out);
 /// [`Error::SolverSetup`] with Clarabel's message if it rejects the settings or the data.
-pub fn solve_clarabel(
-    problem: &ImpulseProblem,
+pub fn solve_clarabel<const M: usize>(
+    problem: &ImpulseProblem<M>,
     options: &ClarabelOptions,
 ) -> Result<ImpulseSolution> {
     problem.check_reachable()?;
@@ -105,7 +105,7 @@ pub fn solve_clarabel(
         .collect();
     // Clarabel's dual objective is -b.z; with b = (de', 0) the multiplier is p = -z over the
     // equality rows (zero on dropped rows).
-    let mut p = Vector5::zeros();
+    let mut p = SVector::<f64, M>::zeros();
     for (r, &i) in program.equality_rows.iter().enumerate() {
         p[i] = -z[r];
     }
@@ -136,8 +136,8 @@ fn solve_conic(
         .cones
         .iter()
         .map(|c| match *c {
-            Cone::Zero(d) => SupportedConeT::ZeroConeT(d),
-            Cone::SecondOrder(d) => SupportedConeT::SecondOrderConeT(d),
+            ConeSpec::Zero(d) => SupportedConeT::ZeroConeT(d),
+            ConeSpec::SecondOrder(d) => SupportedConeT::SecondOrderConeT(d),
         })
         .collect();
     let settings = DefaultSettingsBuilder::default()

@@ -28,8 +28,8 @@ pub use flight::{
     Burn, EARTH_RADIUS, ElementErrors, HistorySample, MAX_BURNS, Plan, PlanConfig,
     RevolutionReport, ShootingOptions, Strategy, TargetTolerance, plan, plan_observed,
 };
-pub use problem::{Cone, ConicProgram, ImpulseProblem, ImpulseSolution};
-pub use rows::{ELEMENT_NAMES, RowSet};
+pub use problem::{ConeSpec, ConicProgram, ImpulseProblem, ImpulseSolution};
+pub use rows::{ELEMENT_NAMES, MAX_ROWS, RowSet};
 pub use solve::{SolverKind, SolverOptions, solve, solve_impulses};
 pub use structured::{StructuredOptions, solve_structured};
 pub use target::TargetElements;

@@ -4,9 +4,17 @@
 //! minimise  sum_j ||dv_j||    subject to   B dv = de
 //! ```
 //!
-//! with B of size 5 x 3N (Eq 90). Its dual has 5 unknowns p (Eq 92's multipliers):
+//! with B of size m x 3N (Eq 90 has m = 5 rows, the five controlled elements; the phase row of
+//! the mean longitude makes m = 6). Its dual has m unknowns p (Eq 92's multipliers):
 //! `maximise p . de  subject to  ||B_j^T p|| <= 1` for every burn j; any dual-feasible p is a
 //! certified lower bound on the fuel cost.
+//!
+//! # The row count
+//! [`ImpulseProblem`] takes the row count as a const generic `M` (1 to [`MAX_ROWS`], default 5), so
+//! every small vector and matrix of the problem and of the structured solver lives on the stack
+//! with a size the compiler knows: the five-row code is the code it was before, bit for bit.
+//! [`ImpulseSolution`] does not carry `M` (its `dual` has m entries), so plans and reports stay
+//! one type; [`crate::plan::solve_impulses`] picks `M` from the rows of a caller's B at run time.
 //!
 //! The rows of B mix metres (a) with dimensionless elements, so the problem is equilibrated before
 //! any solver sees it: each row is divided by its largest entry and the velocity unit is chosen so
@@ -30,10 +38,10 @@
 
 use alloc::vec::Vec;
 
-use nalgebra::{DMatrix, Matrix5, SymmetricEigen, Vector5};
+use nalgebra::{DMatrix, SMatrix, SVector, SymmetricEigen};
 
 use crate::math::{require_finite_result, sqrt};
-use crate::plan::rows::RowSet;
+use crate::plan::rows::{MAX_ROWS, RowSet};
 use crate::{Error, Result, SolverStatus};
 
 /// An entry of B below this fraction of its column's 2-norm is round-off (1000 machine epsilons).
@@ -46,7 +54,7 @@ const INFEASIBLE_RESIDUAL: f64 = 1e-8;
 
 /// A cone of the conic formulation, in the order the rows appear.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Cone {
+pub enum ConeSpec {
     /// `dim` equality rows (`A x + s = b` with `s = 0`).
     Zero(usize),
     /// A second-order cone of dimension `dim`, ordered (t, x): `||x|| <= t`.
@@ -72,8 +80,8 @@ pub struct ConicProgram {
     /// Right-hand side.
     pub b: Vec<f64>,
     /// Cones, in row order.
-    pub cones: Vec<Cone>,
-    /// The element row (of B, 0-4) of each equality row, in order: the rows not dropped.
+    pub cones: Vec<ConeSpec>,
+    /// The element row (of B, 0 to m - 1) of each equality row, in order: the rows not dropped.
     pub equality_rows: Vec<usize>,
 }
 
@@ -87,8 +95,8 @@ pub struct ImpulseSolution {
     pub cost: f64,
     /// Certified lower bound on the optimal cost (dual objective of a feasible dual point), m/s.
     pub lower_bound: f64,
-    /// The dual vector p (one entry per element row); `||B_j^T p|| <= 1` for every burn.
-    pub dual: [f64; 5],
+    /// The dual vector p (one entry per row of B, m in all); `||B_j^T p|| <= 1` for every burn.
+    pub dual: Vec<f64>,
     /// `||B dv - de|| / ||de||` in the equilibrated rows, after projection.
     pub constraint_residual: f64,
     /// The solver's termination status.
@@ -117,28 +125,31 @@ impl ImpulseSolution {
 }
 
 /// The equilibrated problem `min sum ||v_j||  s.t.  B' v = de'` with `B' = D B`,
-/// `de' = D de / sigma` and `dv = sigma v`.
+/// `de' = D de / sigma` and `dv = sigma v`, for B with `M` rows (see the module docs).
 #[derive(Debug, Clone)]
-pub struct ImpulseProblem {
+pub struct ImpulseProblem<const M: usize = 5> {
     b: DMatrix<f64>,
-    de: Vector5<f64>,
-    row_scale: Vector5<f64>,
+    de: SVector<f64, M>,
+    row_scale: SVector<f64, M>,
     velocity_scale: f64,
     /// Rows the burns cannot move, left out (their row scale is 0).
     dropped: RowSet,
-    /// Eigen-decomposition of B' B'^T, for the range test and the projection.
-    gram: SymmetricEigen<f64, nalgebra::Const<5>>,
+    /// Eigenvalues of B' B'^T, for the range test and the projection.
+    eigenvalues: SVector<f64, M>,
+    /// Their eigenvectors, one per column.
+    eigenvectors: SMatrix<f64, M, M>,
 }
 
-impl ImpulseProblem {
-    /// Validates and equilibrates `B` (5 x 3N, Eq 90) and `de` (a \[m\], xi, eta, zeta, psi). A row
-    /// the burns cannot move (see the module docs) is dropped only where de is exactly zero.
+impl<const M: usize> ImpulseProblem<M> {
+    /// Validates and equilibrates `B` (M x 3N, Eq 90: M = 5) and `de` (a \[m\], xi, eta, zeta,
+    /// psi for M = 5; the rows of B in general). A row the burns cannot move (see the module docs)
+    /// is dropped only where de is exactly zero. `M` is 1 to [`MAX_ROWS`] (checked at compile time).
     ///
     /// # Errors
-    /// [`Error::Dimension`] if B is not 5 x 3N with N >= 1; [`Error::NonFinite`] for NaN or inf;
+    /// [`Error::Dimension`] if B is not M x 3N with N >= 1; [`Error::NonFinite`] for NaN or inf;
     /// [`Error::Unreachable`] for a non-zero change in a row the burns cannot move.
-    pub fn new(b: &DMatrix<f64>, de: &Vector5<f64>) -> Result<Self> {
-        Self::with_tolerance(b, de, &Vector5::zeros())
+    pub fn new(b: &DMatrix<f64>, de: &SVector<f64, M>) -> Result<Self> {
+        Self::with_tolerance(b, de, &SVector::zeros())
     }
 
     /// As [`ImpulseProblem::new`], but a row the burns cannot move is dropped when
@@ -150,13 +161,14 @@ impl ImpulseProblem {
     /// non-finite tolerance.
     pub fn with_tolerance(
         b: &DMatrix<f64>,
-        de: &Vector5<f64>,
-        negligible: &Vector5<f64>,
+        de: &SVector<f64, M>,
+        negligible: &SVector<f64, M>,
     ) -> Result<Self> {
-        if b.nrows() != 5 {
+        const { assert!(M >= 1 && M <= MAX_ROWS, "1 to MAX_ROWS rows") };
+        if b.nrows() != M {
             return Err(Error::Dimension {
                 what: "rows of B",
-                expected: 5,
+                expected: M,
                 got: b.nrows(),
             });
         }
@@ -168,10 +180,10 @@ impl ImpulseProblem {
             });
         }
         // One pass for finiteness, the row maxima and which rows rise above round-off (B is
-        // column-major, 5 rows).
-        let mut row_max = [0.0f64; 5];
-        let mut moved = [false; 5];
-        for col in b.as_slice().chunks_exact(5) {
+        // column-major, M rows).
+        let mut row_max = [0.0f64; M];
+        let mut moved = [false; M];
+        for col in b.as_slice().chunks_exact(M) {
             let mut norm2 = 0.0;
             for &x in col {
                 if !x.is_finite() {
@@ -188,27 +200,28 @@ impl ImpulseProblem {
                 *moves |= x.abs() > floor;
             }
         }
-        let dropped = (0..5)
+        let dropped = (0..M)
             .filter(|&i| !moved[i])
             .fold(RowSet::EMPTY, RowSet::with);
-        let row_scale = Vector5::from_fn(|i, _| if moved[i] { 1.0 / row_max[i] } else { 0.0 });
+        let row_scale = SVector::from_fn(|i, _| if moved[i] { 1.0 / row_max[i] } else { 0.0 });
         // The scaled copy and its Gram matrix B' B'^T in one pass.
         let mut values = Vec::with_capacity(b.len());
-        let mut upper = [0.0f64; 15];
-        for col in b.as_slice().chunks_exact(5) {
-            let c: [f64; 5] = core::array::from_fn(|i| col[i] * row_scale[i]);
-            accumulate_gram(&mut upper, &c);
+        let mut gram = SMatrix::<f64, M, M>::zeros();
+        for col in b.as_slice().chunks_exact(M) {
+            let c: [f64; M] = core::array::from_fn(|i| col[i] * row_scale[i]);
+            accumulate_gram(&mut gram, &c);
             values.extend_from_slice(&c);
         }
-        let scaled = DMatrix::from_vec(5, b.ncols(), values);
-        let gram = SymmetricEigen::new(symmetric_from_upper(&upper));
+        let scaled = DMatrix::from_vec(M, b.ncols(), values);
+        let (eigenvalues, eigenvectors) = symmetric_eigen(&gram);
         let mut problem = Self {
             b: scaled,
-            de: Vector5::zeros(),
+            de: SVector::zeros(),
             row_scale,
             velocity_scale: 0.0,
             dropped,
-            gram,
+            eigenvalues,
+            eigenvectors,
         };
         problem.update_de(de, negligible)?;
         Ok(problem)
@@ -221,7 +234,7 @@ impl ImpulseProblem {
     /// [`Error::NonFinite`] for NaN or inf; [`Error::OutOfDomain`] for a negative or non-finite
     /// tolerance; [`Error::Unreachable`] for a change above `negligible` in a row the burns cannot
     /// move. The problem is unchanged on error.
-    pub fn update_de(&mut self, de: &Vector5<f64>, negligible: &Vector5<f64>) -> Result<()> {
+    pub fn update_de(&mut self, de: &SVector<f64, M>, negligible: &SVector<f64, M>) -> Result<()> {
         if let Some(&value) = de.iter().find(|x| !x.is_finite()) {
             return Err(Error::NonFinite { field: "de", value });
         }
@@ -263,12 +276,12 @@ impl ImpulseProblem {
     }
 
     /// The equilibrated right-hand side de' = D de / sigma (unit max-norm unless de = 0).
-    pub fn scaled_target(&self) -> &Vector5<f64> {
+    pub fn scaled_target(&self) -> &SVector<f64, M> {
         &self.de
     }
 
     /// The row scale D (0 for a dropped row).
-    pub fn row_scale(&self) -> &Vector5<f64> {
+    pub fn row_scale(&self) -> &SVector<f64, M> {
         &self.row_scale
     }
 
@@ -289,11 +302,11 @@ impl ImpulseProblem {
 
     /// Relative distance of de from the range of B, in the equilibrated rows.
     pub fn reachability_residual(&self) -> f64 {
-        let lmax = self.gram.eigenvalues.amax();
+        let lmax = self.eigenvalues.amax();
         let mut null = 0.0;
-        for k in 0..5 {
-            if self.gram.eigenvalues[k] <= NULL_EIGENVALUE * lmax {
-                let c = self.gram.eigenvectors.column(k).dot(&self.de);
+        for k in 0..M {
+            if self.eigenvalues[k] <= NULL_EIGENVALUE * lmax {
+                let c = self.eigenvectors.column(k).dot(&self.de);
                 null += c * c;
             }
         }
@@ -320,7 +333,7 @@ impl ImpulseProblem {
             dv: alloc::vec![[0.0; 3]; self.burns()],
             cost: 0.0,
             lower_bound: 0.0,
-            dual: [0.0; 5],
+            dual: alloc::vec![0.0; M],
             constraint_residual: 0.0,
             status: SolverStatus::Solved,
             iterations: 0,
@@ -334,7 +347,7 @@ impl ImpulseProblem {
     /// burn; the cost is `sum t_j`.
     pub fn conic_program(&self) -> ConicProgram {
         let n = self.burns();
-        let equality_rows: Vec<usize> = (0..5).filter(|&i| !self.dropped.contains(i)).collect();
+        let equality_rows: Vec<usize> = (0..M).filter(|&i| !self.dropped.contains(i)).collect();
         let m = equality_rows.len();
         let (rows, cols) = (m + 4 * n, 4 * n);
         let mut col_ptr = Vec::with_capacity(cols + 1);
@@ -367,8 +380,8 @@ impl ImpulseProblem {
             b[r] = self.de[i];
         }
         let mut cones = Vec::with_capacity(n + 1);
-        cones.push(Cone::Zero(m));
-        cones.extend(core::iter::repeat_n(Cone::SecondOrder(4), n));
+        cones.push(ConeSpec::Zero(m));
+        cones.extend(core::iter::repeat_n(ConeSpec::SecondOrder(4), n));
         ConicProgram {
             rows,
             cols,
@@ -382,7 +395,7 @@ impl ImpulseProblem {
         }
     }
 
-    /// Turns a solver's equilibrated primal `v` (3N values) and dual `p` (5 values, with the sign
+    /// Turns a solver's equilibrated primal `v` (3N values) and dual `p` (M values, with the sign
     /// convention `p . de'` = dual objective) into an [`ImpulseSolution`] in the caller's units.
     ///
     /// # Errors
@@ -394,7 +407,7 @@ impl ImpulseProblem {
     pub fn finish(
         &self,
         v: &[f64],
-        p: &Vector5<f64>,
+        p: &SVector<f64, M>,
         status: SolverStatus,
         iterations: u32,
     ) -> Result<ImpulseSolution> {
@@ -402,18 +415,18 @@ impl ImpulseProblem {
         let correction = self.gram_pseudo_inverse(&(self.de - self.times(&v)));
         // One pass: apply the least-norm correction B'^T w, and gather B'v, the cost and the
         // largest ||B'_j^T p|| (the dual feasibility of p).
-        let mut bv = Vector5::zeros();
+        let mut bv = SVector::<f64, M>::zeros();
         let mut cost_scaled = 0.0;
         let mut worst: f64 = 0.0;
         for (burn, vj) in self
             .b
             .as_slice()
-            .chunks_exact(15)
+            .chunks_exact(3 * M)
             .zip(v.chunks_exact_mut(3))
         {
             let mut dual_norm2 = 0.0;
-            for (col, x) in burn.chunks_exact(5).zip(vj.iter_mut()) {
-                let col = Vector5::from_column_slice(col);
+            for (col, x) in burn.chunks_exact(M).zip(vj.iter_mut()) {
+                let col = SVector::<f64, M>::from_column_slice(col);
                 *x += col.dot(&correction);
                 bv += col * *x;
                 let g = col.dot(p);
@@ -443,7 +456,7 @@ impl ImpulseProblem {
             dv,
             cost,
             lower_bound,
-            dual: [dual[0], dual[1], dual[2], dual[3], dual[4]],
+            dual: dual.as_slice().to_vec(),
             constraint_residual,
             status,
             iterations,
@@ -452,22 +465,22 @@ impl ImpulseProblem {
     }
 
     /// `B' v` for a scaled primal `v` (3N values).
-    fn times(&self, v: &[f64]) -> Vector5<f64> {
-        let mut out = Vector5::zeros();
-        for (col, x) in self.b.as_slice().chunks_exact(5).zip(v) {
-            out += Vector5::from_column_slice(col) * *x;
+    fn times(&self, v: &[f64]) -> SVector<f64, M> {
+        let mut out = SVector::zeros();
+        for (col, x) in self.b.as_slice().chunks_exact(M).zip(v) {
+            out += SVector::<f64, M>::from_column_slice(col) * *x;
         }
         out
     }
 
     /// `(B' B'^T)^+ r` on the reachable subspace.
-    fn gram_pseudo_inverse(&self, r: &Vector5<f64>) -> Vector5<f64> {
-        let lmax = self.gram.eigenvalues.amax();
-        let mut out = Vector5::zeros();
-        for k in 0..5 {
-            let l = self.gram.eigenvalues[k];
+    fn gram_pseudo_inverse(&self, r: &SVector<f64, M>) -> SVector<f64, M> {
+        let lmax = self.eigenvalues.amax();
+        let mut out = SVector::zeros();
+        for k in 0..M {
+            let l = self.eigenvalues[k];
             if l > NULL_EIGENVALUE * lmax {
-                let u = self.gram.eigenvectors.column(k);
+                let u = self.eigenvectors.column(k);
                 out += u * (u.dot(r) / l);
             }
         }
@@ -475,27 +488,28 @@ impl ImpulseProblem {
     }
 }
 
-/// Adds `c c^T` to the upper triangle (row by row) of a 5 x 5 Gram matrix.
-fn accumulate_gram(upper: &mut [f64; 15], c: &[f64; 5]) {
-    let mut k = 0;
-    for i in 0..5 {
-        for j in i..5 {
-            upper[k] += c[i] * c[j];
-            k += 1;
+/// Adds `c c^T` to the upper triangle of an M x M Gram matrix, row by row.
+fn accumulate_gram<const M: usize>(gram: &mut SMatrix<f64, M, M>, c: &[f64; M]) {
+    for i in 0..M {
+        for j in i..M {
+            gram[(i, j)] += c[i] * c[j];
         }
     }
 }
 
-/// The symmetric matrix of an upper triangle stored row by row.
-fn symmetric_from_upper(upper: &[f64; 15]) -> Matrix5<f64> {
-    let mut m = Matrix5::zeros();
-    let mut k = 0;
-    for i in 0..5 {
-        for j in i..5 {
-            m[(i, j)] = upper[k];
-            m[(j, i)] = upper[k];
-            k += 1;
-        }
-    }
-    m
+/// Eigenvalues and eigenvectors of a symmetric M x M matrix given by its upper triangle.
+///
+/// nalgebra's `SymmetricEigen` asks `Const<M>: DimSub<U1>` of a static size, a bound every generic
+/// caller would have to repeat; on the dynamic matrix it runs the same algorithm (the same
+/// arithmetic, so the same bits as on a `Matrix5`) without it. It runs once per problem (and in
+/// the structured solver only when a working set fails to span), so the allocation is no cost.
+pub(crate) fn symmetric_eigen<const M: usize>(
+    upper: &SMatrix<f64, M, M>,
+) -> (SVector<f64, M>, SMatrix<f64, M, M>) {
+    let full = DMatrix::from_fn(M, M, |i, j| upper[(i.min(j), i.max(j))]);
+    let eigen = SymmetricEigen::new(full);
+    (
+        SVector::from_column_slice(eigen.eigenvalues.as_slice()),
+        SMatrix::from_column_slice(eigen.eigenvectors.as_slice()),
+    )
 }

@@ -1,9 +1,13 @@
-//! Sets of rows of the control matrix B, that is, of controlled elements (a, xi, eta, zeta, psi).
+//! Sets of rows of the control matrix B, that is, of controlled elements (a, xi, eta, zeta, psi,
+//! and lambda, the mean longitude, for the six-row problem).
 
 use core::fmt;
 
-/// Names of the controlled elements, in the row order of B (Eq 90).
-pub const ELEMENT_NAMES: [&str; 5] = ["a", "xi", "eta", "zeta", "psi"];
+/// The most rows B can have: the five elements of Eq 90 and the mean longitude.
+pub const MAX_ROWS: usize = 6;
+
+/// Names of the controlled elements, in the row order of B (Eq 90, then the phase row).
+pub const ELEMENT_NAMES: [&str; MAX_ROWS] = ["a", "xi", "eta", "zeta", "psi", "lambda"];
 
 /// A set of rows of B (controlled elements), as a bit mask. Displays as the element names joined
 /// by ", " (`"zeta, psi"`), or `"none"` when empty.

@@ -1,13 +1,13 @@
 //! The choice of back end for the impulse SOCP of Eq (92), and the low-level entry point for
 //! callers with their own B.
 
-use nalgebra::{DMatrix, Vector5};
+use nalgebra::{DMatrix, SVector};
 
-use crate::Result;
 #[cfg(feature = "clarabel")]
 use crate::plan::clarabel_backend::{ClarabelOptions, solve_clarabel};
 use crate::plan::problem::{ImpulseProblem, ImpulseSolution};
 use crate::plan::structured::{StructuredOptions, solve_structured};
+use crate::{Error, Result};
 
 /// Which solver handles the SOCP.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -89,10 +89,10 @@ impl SolverOptions {
 /// # Errors
 /// [`crate::Error::Infeasible`] when de is out of reach; [`crate::Error::Solver`] on any other
 /// failure of the solver.
-pub fn solve(
-    problem: &ImpulseProblem,
+pub fn solve<const M: usize>(
+    problem: &ImpulseProblem<M>,
     options: &SolverOptions,
-    warm_start: Option<&[f64; 5]>,
+    warm_start: Option<&[f64]>,
 ) -> Result<ImpulseSolution> {
     match options.kind {
         SolverKind::Structured => solve_structured(problem, &options.structured, warm_start),
@@ -101,11 +101,16 @@ pub fn solve(
     }
 }
 
-/// `min sum_j ||dv_j||  s.t.  B dv = de` (Eq 92) for your own B (5 x 3N, columns per burn in the
-/// local radial / in-track / cross-track frame, m/s) and de (a \[m\], xi, eta, zeta, psi).
+/// `min sum_j ||dv_j||  s.t.  B dv = de` (Eq 92) for your own B (m x 3N, columns per burn in the
+/// local radial / in-track / cross-track frame, m/s) and de (m values: a \[m\], xi, eta, zeta, psi
+/// for the five rows of Eq 90, then the mean longitude for a sixth).
+///
+/// The row count m (1 to [`crate::plan::MAX_ROWS`]) is read from B at run time and picks the
+/// matching [`ImpulseProblem<M>`]; the solution's `dual` has m entries.
 ///
 /// # Errors
-/// [`crate::Error::Dimension`] or [`crate::Error::NonFinite`] for bad input, then as [`solve`].
+/// [`crate::Error::Dimension`] (B with 0 or more than [`crate::plan::MAX_ROWS`] rows, or de of a
+/// length other than B's rows) or [`crate::Error::NonFinite`] for bad input, then as [`solve`].
 ///
 /// # Examples
 /// ```
@@ -113,19 +118,43 @@ pub fn solve(
 /// use nsel_core::{ClassicalElements, MU_EARTH};
 /// let n = ClassicalElements::new(42_164e3, 0.01, 0.1, 0.0, 0.0, 0.0)?.to_nonsingular()?;
 /// let b = control_matrix(&n, 30f64.to_radians(), MU_EARTH)?;
-/// let de = nalgebra::Vector5::new(100.0, 1e-4, -2e-4, 1e-5, 0.0);
+/// let de = [100.0, 1e-4, -2e-4, 1e-5, 0.0];
 /// let sol = solve_impulses(&b, &de, SolverKind::Structured)?;
 /// assert!(sol.cost >= sol.lower_bound && sol.relative_gap() < 1e-9);
 /// # Ok::<(), nsel_core::Error>(())
 /// ```
-pub fn solve_impulses(
-    b: &DMatrix<f64>,
-    de: &Vector5<f64>,
-    solver: SolverKind,
-) -> Result<ImpulseSolution> {
-    solve(
-        &ImpulseProblem::new(b, de)?,
-        &SolverOptions::new(solver),
-        None,
-    )
+pub fn solve_impulses(b: &DMatrix<f64>, de: &[f64], solver: SolverKind) -> Result<ImpulseSolution> {
+    /// Solves with M rows; de has M entries (checked by the caller).
+    fn rows<const M: usize>(
+        b: &DMatrix<f64>,
+        de: &[f64],
+        solver: SolverKind,
+    ) -> Result<ImpulseSolution> {
+        let de = SVector::<f64, M>::from_column_slice(de);
+        solve(
+            &ImpulseProblem::new(b, &de)?,
+            &SolverOptions::new(solver),
+            None,
+        )
+    }
+    if de.len() != b.nrows() {
+        return Err(Error::Dimension {
+            what: "entries of de (one per row of B)",
+            expected: b.nrows(),
+            got: de.len(),
+        });
+    }
+    match b.nrows() {
+        1 => rows::<1>(b, de, solver),
+        2 => rows::<2>(b, de, solver),
+        3 => rows::<3>(b, de, solver),
+        4 => rows::<4>(b, de, solver),
+        5 => rows::<5>(b, de, solver),
+        6 => rows::<6>(b, de, solver),
+        got => Err(Error::Dimension {
+            what: "rows of B (1 to MAX_ROWS)",
+            expected: if got == 0 { 1 } else { crate::plan::MAX_ROWS },
+            got,
+        }),
+    }
 }

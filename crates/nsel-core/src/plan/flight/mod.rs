@@ -131,8 +131,8 @@ fn correction_orbit(
     loop {
         iterations += 1;
         // Each shooting iteration re-solves the same B with a nearby de: warm-start from its dual.
-        let solution = solve(&problem, &config.solver, warm_start.as_ref())?;
-        warm_start = Some(solution.dual);
+        let solution = solve(&problem, &config.solver, warm_start.as_deref())?;
+        warm_start = Some(solution.dual.clone());
         leg.clear();
         let end = fly(
             here,

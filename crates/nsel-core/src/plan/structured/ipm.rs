@@ -1,11 +1,11 @@
 //! The primal-dual interior-point method on a restricted SOCP (Nesterov-Todd scaling, Mehrotra
-//! predictor-corrector), whose Newton systems are the 5 x 5 normal equations of [`super::kkt`].
+//! predictor-corrector), whose Newton systems are the M x M normal equations of [`super::kkt`].
 
 use alloc::vec::Vec;
 
-use nalgebra::{Cholesky, Const, Matrix5, Vector3, Vector4, Vector5};
+use nalgebra::{Cholesky, Const, SMatrix, SVector, Vector3, Vector4};
 
-use super::kkt::{cholesky, gram, unpack};
+use super::kkt::{PACKED_MAX, cholesky, gram, unpack};
 use super::soc::{Scaling, cone_step, det, jordan, jordan_solve, lift, tail};
 use super::working_set::{Member, Restricted, Restriction, regularize};
 use crate::{Error, Result, SolverStatus};
@@ -53,18 +53,18 @@ pub(super) struct ConeIterate {
 /// `min sum t_j  s.t.  sum_j block_j v_j = de, ||v_j|| <= t_j` over the members, infeasible start
 /// in the primal. The dual slack `s_j = (1, -block_j^T p)` moves with p (`ds = (0, -block^T dp)`),
 /// so the dual iterates stay feasible.
-pub(super) struct Ipm {
+pub(super) struct Ipm<const M: usize> {
     pub(super) cones: Vec<ConeIterate>,
-    pub(super) p: Vector5<f64>,
+    pub(super) p: SVector<f64, M>,
     /// `de - A x`, updated with each step.
-    pub(super) residual: Vector5<f64>,
+    pub(super) residual: SVector<f64, M>,
     pub(super) iterations: u32,
 }
 
-impl Ipm {
+impl<const M: usize> Ipm<M> {
     /// Starts from the least-norm `v` of `sum_j block_j v_j = de`, lifted into the cone interior as
     /// `x_j = (||v_j|| + delta, v_j)` with `delta` the largest `||v_j||`, and p = 0 (`s_j = e`).
-    pub(super) fn new(r: &Restriction) -> Result<Self> {
+    pub(super) fn new(r: &Restriction<M>) -> Result<Self> {
         let (members, de) = (r.members, &r.de);
         let q = cholesky(regularize(unpack(&gram(members)), &r.null))?.solve(de);
         let v: Vec<Vector3<f64>> = members.iter().map(|m| m.block.tr_mul(&q)).collect();
@@ -89,14 +89,14 @@ impl Ipm {
         Ok(Self {
             residual: residual(members, &cones, de),
             cones,
-            p: Vector5::zeros(),
+            p: SVector::zeros(),
             iterations: 0,
         })
     }
 
     /// Iterates until the residual and the relative gap meet `tol`. A numerical failure within
     /// [`NEAR_CONVERGED`] times the tolerances ends the solve at the current iterate.
-    pub(super) fn run(&mut self, r: &Restriction, tol: Tolerance) -> Result<()> {
+    pub(super) fn run(&mut self, r: &Restriction<M>, tol: Tolerance) -> Result<()> {
         loop {
             let gap: f64 = self.cones.iter().map(|c| c.x.dot(&c.s)).sum();
             let cost: f64 = self.cones.iter().map(|c| c.x[0]).sum();
@@ -123,12 +123,12 @@ impl Ipm {
     /// updated with each step, is recomputed before it is trusted.
     pub(super) fn converged(
         &mut self,
-        r: &Restriction,
+        r: &Restriction<M>,
         tol: Tolerance,
         relative_gap: f64,
         factor: f64,
     ) -> bool {
-        let within = |r: &Vector5<f64>| r.amax() <= factor * tol.feas;
+        let within = |r: &SVector<f64, M>| r.amax() <= factor * tol.feas;
         if !(relative_gap <= factor * tol.gap && within(&self.residual)) {
             return false;
         }
@@ -137,7 +137,7 @@ impl Ipm {
     }
 
     /// One predictor-corrector step; the iterate is unchanged if it fails.
-    pub(super) fn step(&mut self, r: &Restriction, tol_feas: f64, gap: f64) -> Result<()> {
+    pub(super) fn step(&mut self, r: &Restriction<M>, tol_feas: f64, gap: f64) -> Result<()> {
         let (members, de) = (r.members, &r.de);
         let normal = scale(members, &mut self.cones, &r.null)?;
         let sigma = predict(members, &mut self.cones, &normal, de, gap);
@@ -160,7 +160,7 @@ impl Ipm {
     }
 
     /// The current iterate as a restricted solution.
-    pub(super) fn restricted(&self) -> Restricted {
+    pub(super) fn restricted(&self) -> Restricted<M> {
         Restricted {
             x: self.cones.iter().map(|c| c.x).collect(),
             dual: self.p,
@@ -169,11 +169,11 @@ impl Ipm {
 }
 
 /// `de - A x`.
-pub(super) fn residual(
-    members: &[Member],
+pub(super) fn residual<const M: usize>(
+    members: &[Member<M>],
     cones: &[ConeIterate],
-    de: &Vector5<f64>,
-) -> Vector5<f64> {
+    de: &SVector<f64, M>,
+) -> SVector<f64, M> {
     members
         .iter()
         .zip(cones)
@@ -181,17 +181,17 @@ pub(super) fn residual(
 }
 
 /// `ds = -A^T dp = (0, -block^T dp)`.
-pub(super) fn dual_direction(m: &Member, dp: &Vector5<f64>) -> Vector4<f64> {
+pub(super) fn dual_direction<const M: usize>(m: &Member<M>, dp: &SVector<f64, M>) -> Vector4<f64> {
     lift(0.0, &-m.block.tr_mul(dp))
 }
 
 /// Computes the scalings and factors the normal matrix `sum block W^2 block^T`.
-pub(super) fn scale(
-    members: &[Member],
+pub(super) fn scale<const M: usize>(
+    members: &[Member<M>],
     cones: &mut [ConeIterate],
-    null: &Matrix5<f64>,
-) -> Result<Cholesky<f64, Const<5>>> {
-    let mut normal = [0.0; 15];
+    null: &SMatrix<f64, M, M>,
+) -> Result<Cholesky<f64, Const<M>>> {
+    let mut normal = [0.0; PACKED_MAX];
     for (m, c) in members.iter().zip(cones.iter_mut()) {
         c.det_x = det(&c.x);
         c.det_s = det(&c.s);
@@ -205,11 +205,11 @@ pub(super) fn scale(
 /// The affine-scaling (predictor) direction, `lambda o (W ds + W^-1 dx) = -lambda o lambda`: then
 /// `W u = -x`, so `M dp = r_p + A x = de`. Leaves it in `dx`, `ds`; returns Mehrotra's centring
 /// weight sigma.
-pub(super) fn predict(
-    members: &[Member],
+pub(super) fn predict<const M: usize>(
+    members: &[Member<M>],
     cones: &mut [ConeIterate],
-    normal: &Cholesky<f64, Const<5>>,
-    de: &Vector5<f64>,
+    normal: &Cholesky<f64, Const<M>>,
+    de: &SVector<f64, M>,
     gap: f64,
 ) -> f64 {
     let dp = normal.solve(de);
@@ -233,14 +233,14 @@ pub(super) fn predict(
 /// `M dp = r_p - sum block (W u)_v`, `ds = (0, -block^T dp)`, `dx = W u - W^2 ds`, refining dp
 /// until `||r_p - A dx||_inf` is a tenth of `max(tol_feas, ||r_p||_inf)`. Returns dp and
 /// `r_p - A dx`.
-pub(super) fn correct(
-    members: &[Member],
+pub(super) fn correct<const M: usize>(
+    members: &[Member<M>],
     cones: &mut [ConeIterate],
-    normal: &Cholesky<f64, Const<5>>,
-    residual: &Vector5<f64>,
+    normal: &Cholesky<f64, Const<M>>,
+    residual: &SVector<f64, M>,
     centring: f64,
     tol_feas: f64,
-) -> (Vector5<f64>, Vector5<f64>) {
+) -> (SVector<f64, M>, SVector<f64, M>) {
     let mu = centring / cones.len() as f64;
     let mut error = *residual;
     for (m, c) in members.iter().zip(cones.iter_mut()) {
@@ -252,7 +252,7 @@ pub(super) fn correct(
         c.ds = Vector4::zeros();
         error -= m.block * tail(&c.dx);
     }
-    let mut dp = Vector5::zeros();
+    let mut dp = SVector::zeros();
     for _ in 0..=REFINEMENTS {
         let delta = normal.solve(&error);
         dp += delta;

@@ -1,50 +1,71 @@
-//! The packed symmetric 5 x 5 matrices of the Newton systems (Gram and normal matrices) and their
+//! The packed symmetric M x M matrices of the Newton systems (Gram and normal matrices) and their
 //! Cholesky factors.
 
-use nalgebra::{Cholesky, Const, Matrix5};
+use nalgebra::{Cholesky, Const, SMatrix};
 
 use super::working_set::Member;
 use crate::{Error, Result, SolverStatus};
 
-/// The pairs (i, k), i <= k, of a packed symmetric 5 x 5 matrix.
-pub(super) const UPPER: [(usize, usize); 15] = [
-    (0, 0),
-    (0, 1),
-    (0, 2),
-    (0, 3),
-    (0, 4),
-    (1, 1),
-    (1, 2),
-    (1, 3),
-    (1, 4),
-    (2, 2),
-    (2, 3),
-    (2, 4),
-    (3, 3),
-    (3, 4),
-    (4, 4),
-];
+/// Room for the packed upper triangle of the largest matrix, M = [`crate::plan::rows::MAX_ROWS`]
+/// (6 x 7 / 2 entries); an M x M matrix uses the first [`Packed::LEN`].
+pub(super) const PACKED_MAX: usize = 21;
+
+/// A packed upper triangle: the first [`Packed::LEN`] entries, in the order of [`Packed::UPPER`].
+pub(super) type PackedMatrix = [f64; PACKED_MAX];
+
+/// The packing of a symmetric M x M matrix.
+pub(super) struct Packed<const M: usize>;
+
+impl<const M: usize> Packed<M> {
+    /// Number of packed entries, M (M + 1) / 2.
+    pub(super) const LEN: usize = M * (M + 1) / 2;
+
+    /// The pairs (i, k), i <= k, row by row: (0, 0), (0, 1), ..., (M - 1, M - 1).
+    pub(super) const UPPER: [(usize, usize); PACKED_MAX] = {
+        let mut pairs = [(0, 0); PACKED_MAX];
+        let (mut i, mut n) = (0, 0);
+        while i < M {
+            let mut k = i;
+            while k < M {
+                pairs[n] = (i, k);
+                n += 1;
+                k += 1;
+            }
+            i += 1;
+        }
+        pairs
+    };
+
+    /// The pairs in use.
+    pub(super) fn pairs() -> &'static [(usize, usize)] {
+        &Self::UPPER[..Self::LEN]
+    }
+}
 
 /// `sum_j block_j block_j^T` over the members, packed.
-pub(super) fn gram(members: &[Member]) -> [f64; 15] {
-    let mut sum = [0.0; 15];
+pub(super) fn gram<const M: usize>(members: &[Member<M>]) -> PackedMatrix {
+    let mut sum = [0.0; PACKED_MAX];
     for m in members {
-        for (g, mg) in sum.iter_mut().zip(&m.gram) {
+        for (g, mg) in sum[..Packed::<M>::LEN].iter_mut().zip(&m.gram) {
             *g += mg;
         }
     }
     sum
 }
 
-/// The upper triangle of a symmetric matrix, packed as [`UPPER`].
-pub(super) fn pack(m: &Matrix5<f64>) -> [f64; 15] {
-    UPPER.map(|(i, k)| m[(i, k)])
+/// The upper triangle of a symmetric matrix, packed as [`Packed::UPPER`].
+pub(super) fn pack<const M: usize>(m: &SMatrix<f64, M, M>) -> PackedMatrix {
+    let mut packed = [0.0; PACKED_MAX];
+    for (p, &(i, k)) in packed.iter_mut().zip(Packed::<M>::pairs()) {
+        *p = m[(i, k)];
+    }
+    packed
 }
 
 /// The symmetric matrix of a packed upper triangle.
-pub(super) fn unpack(packed: &[f64; 15]) -> Matrix5<f64> {
-    let mut m = Matrix5::zeros();
-    for (&(i, k), &v) in UPPER.iter().zip(packed) {
+pub(super) fn unpack<const M: usize>(packed: &PackedMatrix) -> SMatrix<f64, M, M> {
+    let mut m = SMatrix::zeros();
+    for (&(i, k), &v) in Packed::<M>::pairs().iter().zip(packed) {
         m[(i, k)] = v;
         m[(k, i)] = v;
     }
@@ -52,7 +73,7 @@ pub(super) fn unpack(packed: &[f64; 15]) -> Matrix5<f64> {
 }
 
 /// Cholesky factor of a symmetric positive definite matrix.
-pub(super) fn cholesky(m: Matrix5<f64>) -> Result<Cholesky<f64, Const<5>>> {
+pub(super) fn cholesky<const M: usize>(m: SMatrix<f64, M, M>) -> Result<Cholesky<f64, Const<M>>> {
     Cholesky::new(m).ok_or(Error::Solver {
         status: SolverStatus::NumericalError,
     })

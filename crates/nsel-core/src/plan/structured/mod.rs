@@ -1,13 +1,14 @@
 //! A structured back end for the impulse SOCP of Eq (92), alloc only (no Clarabel, no `std`).
 //!
-//! The dual of Eq (92) has five unknowns, `maximise p . de  subject to  ||B_j^T p|| <= 1`, and at
+//! The dual of Eq (92) has m unknowns (one per row of B: five for Eq 90, six with the phase row),
+//! `maximise p . de  subject to  ||B_j^T p|| <= 1`, and at
 //! the optimum only a handful of burns are active (`||B_j^T p|| = 1`; only they have
 //! `dv_j != 0`).
 //! [`solve_structured`] exploits this with an active-set scheme on the dual:
 //!
 //! * the SOCP restricted to a small working set S of burns is solved by a primal-dual
 //!   interior-point method (Nesterov-Todd scaling, Mehrotra predictor-corrector) whose Newton
-//!   systems reduce to 5 x 5: member j adds `eta_j (B_j B_j^T + 2 g_j g_j^T)`, `g_j = B_j w_j`, a
+//!   systems reduce to m x m: member j adds `eta_j (B_j B_j^T + 2 g_j g_j^T)`, `g_j = B_j w_j`, a
 //!   rank-3 term;
 //! * then all burns are scanned for dual violations `||B_j^T p|| > 1 + tol`. The worst local
 //!   maxima of the violation (in burn order, cyclically) join S with their neighbours and a ladder
@@ -27,9 +28,9 @@
 //! [`ImpulseProblem::finish`] certifies the pair.
 //!
 //! When the burns of S do not span the element space, two cases: if de lies in their span (B
-//! itself may have rank below 5, e.g. N = 1), the dual is confined to that span, the directions
+//! itself may have rank below m, e.g. N = 1), the dual is confined to that span, the directions
 //! the burns do not see being irrelevant; otherwise the restricted problem carries a trust region
-//! `||p|| <= R` (two virtual members with columns `E_k / R`), so it stays feasible and bounded. If
+//! `||p|| <= R` (virtual members with columns `E_k / R`, three rows each, two for m = 5 or 6), so it stays feasible and bounded. If
 //! the trust region still binds when no burn is violated, R grows; a dual that stays unbounded
 //! means de is unreachable ([`Error::Infeasible`]).
 //!
@@ -58,7 +59,7 @@ mod working_set;
 
 use alloc::vec::Vec;
 
-use nalgebra::{DMatrix, Vector5};
+use nalgebra::{DMatrix, SVector};
 
 use crate::plan::problem::{ImpulseProblem, ImpulseSolution};
 use crate::{Error, Result, SolverStatus};
@@ -144,10 +145,10 @@ impl Default for StructuredOptions {
 /// let s = solve_structured(&problem, &StructuredOptions::default(), None).unwrap();
 /// assert!((s.cost - 6.0).abs() < 1e-9 && s.relative_gap() < 1e-10);
 /// ```
-pub fn solve_structured(
-    problem: &ImpulseProblem,
+pub fn solve_structured<const M: usize>(
+    problem: &ImpulseProblem<M>,
     options: &StructuredOptions,
-    warm_start: Option<&[f64; 5]>,
+    warm_start: Option<&[f64]>,
 ) -> Result<ImpulseSolution> {
     problem.check_reachable()?;
     if problem.is_trivial() {
@@ -193,7 +194,17 @@ pub fn solve_structured(
 
 /// A warm-start dual in the caller's units, converted to the equilibrated rows
 /// (`finish` reports `dual = D p'`, so `p' = dual / D`).
-fn scaled_dual(problem: &ImpulseProblem, dual: &[f64; 5]) -> Result<Vector5<f64>> {
+fn scaled_dual<const M: usize>(
+    problem: &ImpulseProblem<M>,
+    dual: &[f64],
+) -> Result<SVector<f64, M>> {
+    if dual.len() != M {
+        return Err(Error::Dimension {
+            what: "entries of the warm-start dual",
+            expected: M,
+            got: dual.len(),
+        });
+    }
     if let Some(&value) = dual.iter().find(|x| !x.is_finite()) {
         return Err(Error::NonFinite {
             field: "warm_start",
@@ -202,7 +213,7 @@ fn scaled_dual(problem: &ImpulseProblem, dual: &[f64; 5]) -> Result<Vector5<f64>
     }
     // `finish` reports 0 on a dropped row (scale 0), where p' is 0 too.
     let scale = problem.row_scale();
-    Ok(Vector5::from_fn(|i, _| {
+    Ok(SVector::from_fn(|i, _| {
         if scale[i] > 0.0 {
             dual[i] / scale[i]
         } else {
@@ -212,9 +223,9 @@ fn scaled_dual(problem: &ImpulseProblem, dual: &[f64; 5]) -> Result<Vector5<f64>
 }
 
 /// The state of one solve: the problem, the score buffer and the counters.
-struct Search<'a> {
+struct Search<'a, const M: usize> {
     b: &'a DMatrix<f64>,
-    de: &'a Vector5<f64>,
+    de: &'a SVector<f64, M>,
     max_iter: u32,
     max_rounds: u32,
     scores: Vec<f64>,
@@ -222,9 +233,9 @@ struct Search<'a> {
     rounds: u32,
 }
 
-impl<'a> Search<'a> {
+impl<'a, const M: usize> Search<'a, M> {
     /// A search on the problem's equilibrated data.
-    fn new(problem: &'a ImpulseProblem, options: &StructuredOptions) -> Self {
+    fn new(problem: &'a ImpulseProblem<M>, options: &StructuredOptions) -> Self {
         Self {
             b: problem.scaled_matrix(),
             de: problem.scaled_target(),
@@ -248,7 +259,7 @@ impl<'a> Search<'a> {
     /// Solves the coarse grids of `strides` (all but the last, coarsest first, the coarsest to
     /// [`COARSEST_TOL`] and the others to [`COARSE_TOL`]), each seeding the next, and returns the
     /// seed of the last grid. A coarse grid only seeds: if it fails, the previous seed carries on.
-    fn descend(&mut self, strides: &[usize]) -> Seed {
+    fn descend(&mut self, strides: &[usize]) -> Seed<M> {
         let n = self.b.ncols() / 3;
         let mut seed = Seed::All;
         for (level, &stride) in strides[..strides.len() - 1].iter().enumerate() {
@@ -274,7 +285,7 @@ impl<'a> Search<'a> {
     /// of `||B_j^T p||` above [`SEED_LEVEL`] times the largest, each with [`SEED_WIDTH`]
     /// neighbours on each side; for a coarser grid's solution, only burns within [`WINDOW`] of
     /// its active burns are scored.
-    fn seed(&mut self, grid: Grid, seed: &Seed) -> WorkingSet {
+    fn seed(&mut self, grid: Grid, seed: &Seed<M>) -> WorkingSet<M> {
         let points: Vec<usize> = match seed {
             Seed::All => (0..grid.len).collect(),
             Seed::Dual(p) => {
@@ -303,7 +314,12 @@ impl<'a> Search<'a> {
 
     /// Rounds of restricted solve and scan on a grid until no burn of it violates
     /// `||B_j^T p|| <= 1 + tol.gap`.
-    fn converge(&mut self, set: &mut WorkingSet, grid: Grid, tol: Tolerance) -> Result<Restricted> {
+    fn converge(
+        &mut self,
+        set: &mut WorkingSet<M>,
+        grid: Grid,
+        tol: Tolerance,
+    ) -> Result<Restricted<M>> {
         let threshold = (1.0 + tol.gap) * (1.0 + tol.gap);
         loop {
             if self.rounds == self.max_rounds {
@@ -336,15 +352,15 @@ impl<'a> Search<'a> {
 }
 
 /// What seeds the working set of a grid.
-enum Seed {
+enum Seed<const M: usize> {
     /// Every burn of the grid (the coarsest one).
     All,
     /// A dual guess (a warm start), scored over the whole grid.
-    Dual(Vector5<f64>),
+    Dual(SVector<f64, M>),
     /// A coarser grid's solution, scored near its active burns.
     Coarse {
         /// Its dual.
-        dual: Vector5<f64>,
+        dual: SVector<f64, M>,
         /// Its active burns (burn indices).
         active: Vec<usize>,
     },

@@ -3,7 +3,7 @@
 
 use alloc::vec::Vec;
 
-use nalgebra::{DMatrix, Vector5};
+use nalgebra::{DMatrix, SVector};
 
 use super::grids::{Grid, REFINEMENT};
 use super::working_set::block_entries;
@@ -14,10 +14,10 @@ pub(super) const WINDOW: usize = 2 * REFINEMENT;
 
 /// Like [`score_burns`], but only for the grid points within [`WINDOW`] of the centres (zero
 /// elsewhere).
-pub(super) fn score_near(
+pub(super) fn score_near<const M: usize>(
     b: &DMatrix<f64>,
     grid: Grid,
-    p: &Vector5<f64>,
+    p: &SVector<f64, M>,
     centres: &[usize],
     scores: &mut Vec<f64>,
 ) {
@@ -31,18 +31,24 @@ pub(super) fn score_near(
 }
 
 /// `||B'_j^T p||^2`.
-pub(super) fn score(b: &DMatrix<f64>, j: usize, p: &Vector5<f64>) -> f64 {
-    block_entries(b, j)
-        .chunks_exact(5)
+pub(super) fn score<const M: usize>(b: &DMatrix<f64>, j: usize, p: &SVector<f64, M>) -> f64 {
+    block_entries::<M>(b, j)
+        .chunks_exact(M)
         .map(|col| {
-            let u = col[0] * p[0] + col[1] * p[1] + col[2] * p[2] + col[3] * p[3] + col[4] * p[4];
+            // In row order, as `col[0] p[0] + col[1] p[1] + ...`.
+            let u = (1..M).fold(col[0] * p[0], |u, i| u + col[i] * p[i]);
             u * u
         })
         .sum()
 }
 
 /// Fills `scores[k] = ||B'_j^T p||^2` for every burn j of the grid.
-pub(super) fn score_burns(b: &DMatrix<f64>, grid: Grid, p: &Vector5<f64>, scores: &mut Vec<f64>) {
+pub(super) fn score_burns<const M: usize>(
+    b: &DMatrix<f64>,
+    grid: Grid,
+    p: &SVector<f64, M>,
+    scores: &mut Vec<f64>,
+) {
     scores.clear();
     scores.extend((0..grid.len).map(|k| score(b, grid.burn(k), p)));
 }

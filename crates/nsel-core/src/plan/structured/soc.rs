@@ -3,7 +3,7 @@
 
 use nalgebra::{Vector3, Vector4};
 
-use super::kkt::UPPER;
+use super::kkt::{Packed, PackedMatrix};
 use super::working_set::Member;
 use crate::math::sqrt;
 use crate::{Error, Result, SolverStatus};
@@ -74,10 +74,10 @@ impl Scaling {
 
     /// Adds the member's term of the normal matrix, `block (W^2)_vv block^T` with
     /// `(W^2)_vv = eta (I + 2 w_v w_v^T)`.
-    pub(super) fn add_normal_term(&self, m: &Member, normal: &mut [f64; 15]) {
+    pub(super) fn add_normal_term<const M: usize>(&self, m: &Member<M>, normal: &mut PackedMatrix) {
         let eta = self.eta;
         let g = m.block * tail(&self.w);
-        for ((n, &gram), &(i, k)) in normal.iter_mut().zip(&m.gram).zip(&UPPER) {
+        for ((n, &gram), &(i, k)) in normal.iter_mut().zip(&m.gram).zip(Packed::<M>::pairs()) {
             *n += eta * (gram + 2.0 * g[i] * g[k]);
         }
     }

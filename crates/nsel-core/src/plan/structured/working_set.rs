@@ -4,10 +4,11 @@
 use alloc::vec;
 use alloc::vec::Vec;
 
-use nalgebra::{DMatrix, Matrix5, Matrix5x3, SymmetricEigen, Vector4, Vector5};
+use nalgebra::{DMatrix, SMatrix, SVector, Vector4};
 
 use super::grids::Grid;
-use super::kkt::{cholesky, gram, pack, unpack};
+use super::kkt::{PackedMatrix, cholesky, gram, pack, unpack};
+use crate::plan::problem::symmetric_eigen;
 
 /// Initial trust-region radius R on the scaled dual (the scaled problem has unit-size data).
 pub(super) const TRUST_RADIUS: f64 = 1e6;
@@ -29,25 +30,25 @@ pub(super) const TRUST_BINDING: f64 = 0.5;
 /// and the seeding windows).
 pub(super) const ACTIVE_WEIGHT: f64 = 1e-6;
 
-/// The 15 entries (three columns) of burn j's block of B'.
-pub(super) fn block_entries(b: &DMatrix<f64>, j: usize) -> &[f64] {
-    &b.as_slice()[15 * j..15 * j + 15]
+/// The 3 M entries (three columns of M rows) of burn j's block of B'.
+pub(super) fn block_entries<const M: usize>(b: &DMatrix<f64>, j: usize) -> &[f64] {
+    &b.as_slice()[3 * M * j..3 * M * (j + 1)]
 }
 
 /// One second-order cone of the restricted problem: a burn or half of the trust region.
 #[derive(Debug, Clone)]
-pub(super) struct Member {
-    /// Its 5 x 3 column block (`B'_j`, or `E_k / R` for the trust region).
-    pub(super) block: Matrix5x3<f64>,
-    /// `block block^T`, upper triangle packed as [`super::kkt::UPPER`].
-    pub(super) gram: [f64; 15],
+pub(super) struct Member<const M: usize> {
+    /// Its M x 3 column block (`B'_j`, or `E_k / R` for the trust region).
+    pub(super) block: SMatrix<f64, M, 3>,
+    /// `block block^T`, upper triangle packed as [`super::kkt::Packed::UPPER`].
+    pub(super) gram: PackedMatrix,
     /// The burn index, `None` for the trust region.
     pub(super) burn: Option<usize>,
 }
 
-impl Member {
+impl<const M: usize> Member<M> {
     /// A member with the given block.
-    pub(super) fn new(block: Matrix5x3<f64>, burn: Option<usize>) -> Self {
+    pub(super) fn new(block: SMatrix<f64, M, 3>, burn: Option<usize>) -> Self {
         Self {
             block,
             gram: pack(&(block * block.transpose())),
@@ -55,28 +56,37 @@ impl Member {
         }
     }
 
-    /// Trust-region half k (rows 0-2 or 2-4): `||p_rows|| <= radius`.
+    /// Trust-region part k of [`trust_parts`]: `||p_rows|| <= radius` over the (up to) three rows
+    /// from `min(3 k, M - 3)` (for M = 5: rows 0-2 and 2-4; for M = 6: 0-2 and 3-5).
     pub(super) fn trust(k: usize, radius: f64) -> Self {
-        let block = Matrix5x3::from_fn(|i, c| if i == 2 * k + c { 1.0 / radius } else { 0.0 });
+        let first = (3 * k).min(M.saturating_sub(3));
+        let block = SMatrix::from_fn(|i, c| if i == first + c { 1.0 / radius } else { 0.0 });
         Self::new(block, None)
     }
 }
 
+/// The number of trust-region members, which cover the M rows three at a time.
+pub(super) const fn trust_parts(m: usize) -> usize {
+    m.div_ceil(3)
+}
+
 /// The working set S, preceded by the two trust-region members.
-pub(super) struct WorkingSet {
-    pub(super) members: Vec<Member>,
+pub(super) struct WorkingSet<const M: usize> {
+    pub(super) members: Vec<Member<M>>,
     pub(super) in_set: Vec<bool>,
     pub(super) radius: f64,
 }
 
-impl WorkingSet {
+impl<const M: usize> WorkingSet<M> {
+    /// The trust-region members, first in `members`.
+    const TRUST: usize = trust_parts(M);
+
     /// An empty working set for N burns (only the trust region, radius [`TRUST_RADIUS`]).
     pub(super) fn new(burns: usize) -> Self {
         Self {
-            members: vec![
-                Member::trust(0, TRUST_RADIUS),
-                Member::trust(1, TRUST_RADIUS),
-            ],
+            members: (0..Self::TRUST)
+                .map(|k| Member::trust(k, TRUST_RADIUS))
+                .collect(),
             in_set: vec![false; burns],
             radius: TRUST_RADIUS,
         }
@@ -88,7 +98,7 @@ impl WorkingSet {
         for j in points.iter().map(|&k| grid.burn(k)) {
             if !self.in_set[j] {
                 self.in_set[j] = true;
-                let block = Matrix5x3::from_column_slice(block_entries(b, j));
+                let block = SMatrix::from_column_slice(block_entries::<M>(b, j));
                 self.members.push(Member::new(block, Some(j)));
             }
         }
@@ -99,9 +109,9 @@ impl WorkingSet {
     /// eigenvalues below [`SPAN_RATIO`] of the largest) but de lies in their span to
     /// [`SPAN_RESIDUAL`], the dual is confined to the span (its other directions are irrelevant);
     /// otherwise the trust region joins the burns.
-    pub(super) fn restriction(&self, de: &Vector5<f64>) -> Restriction<'_> {
-        let burns = &self.members[2..];
-        let gram = unpack(&gram(burns));
+    pub(super) fn restriction(&self, de: &SVector<f64, M>) -> Restriction<'_, M> {
+        let burns = &self.members[Self::TRUST..];
+        let gram: SMatrix<f64, M, M> = unpack(&gram(burns));
         // The common case, cheaply: Cholesky pivots well away from zero.
         let spans = cholesky(gram).is_ok_and(|c| {
             let d = c.l_dirty().diagonal();
@@ -111,15 +121,15 @@ impl WorkingSet {
             return Restriction {
                 members: burns,
                 de: *de,
-                null: Matrix5::zeros(),
+                null: SMatrix::zeros(),
             };
         }
-        let eigen = SymmetricEigen::new(gram);
-        let top = eigen.eigenvalues.amax();
-        let mut null = Matrix5::zeros();
-        for (k, &l) in eigen.eigenvalues.iter().enumerate() {
+        let (eigenvalues, eigenvectors) = symmetric_eigen(&gram);
+        let top = eigenvalues.amax();
+        let mut null = SMatrix::<f64, M, M>::zeros();
+        for (k, &l) in eigenvalues.iter().enumerate() {
             if l <= SPAN_RATIO * top {
-                let u = eigen.eigenvectors.column(k);
+                let u = eigenvectors.column(k);
                 null += u * u.transpose();
             }
         }
@@ -134,18 +144,18 @@ impl WorkingSet {
             Restriction {
                 members: &self.members,
                 de: *de,
-                null: Matrix5::zeros(),
+                null: SMatrix::zeros(),
             }
         }
     }
 
     /// The members a restricted solution belongs to (its cones are the last members).
-    pub(super) fn solved(&self, restricted: &Restricted) -> &[Member] {
+    pub(super) fn solved(&self, restricted: &Restricted<M>) -> &[Member<M>] {
         &self.members[self.members.len() - restricted.x.len()..]
     }
 
     /// The burns whose weight exceeds [`ACTIVE_WEIGHT`] times the cost.
-    pub(super) fn active_burns(&self, restricted: &Restricted) -> Vec<usize> {
+    pub(super) fn active_burns(&self, restricted: &Restricted<M>) -> Vec<usize> {
         let x = &restricted.x;
         let cost: f64 = x.iter().map(|xj| xj[0]).sum();
         self.solved(restricted)
@@ -157,9 +167,9 @@ impl WorkingSet {
     }
 
     /// Whether the restricted solution used the trust region and its dual presses against it.
-    pub(super) fn trust_binds(&self, restricted: &Restricted) -> bool {
+    pub(super) fn trust_binds(&self, restricted: &Restricted<M>) -> bool {
         restricted.x.len() == self.members.len()
-            && self.members[..2]
+            && self.members[..Self::TRUST]
                 .iter()
                 .any(|m| m.block.tr_mul(&restricted.dual).norm() > TRUST_BINDING)
     }
@@ -167,13 +177,14 @@ impl WorkingSet {
     /// Enlarges the trust region; false once it is as large as allowed.
     pub(super) fn grow_trust(&mut self) -> bool {
         self.radius *= TRUST_GROWTH;
-        self.members[0] = Member::trust(0, self.radius);
-        self.members[1] = Member::trust(1, self.radius);
+        for k in 0..Self::TRUST {
+            self.members[k] = Member::trust(k, self.radius);
+        }
         self.radius <= TRUST_RADIUS_MAX
     }
 
     /// The scaled primal v (3N values) of a restricted solution.
-    pub(super) fn primal(&self, restricted: &Restricted) -> Vec<f64> {
+    pub(super) fn primal(&self, restricted: &Restricted<M>) -> Vec<f64> {
         let mut v = vec![0.0; 3 * self.in_set.len()];
         for (m, xm) in self.solved(restricted).iter().zip(&restricted.x) {
             if let Some(j) = m.burn {
@@ -185,24 +196,27 @@ impl WorkingSet {
 }
 
 /// The solution of a restricted SOCP.
-pub(super) struct Restricted {
+pub(super) struct Restricted<const M: usize> {
     /// Cone variables (t_j, v_j), one per member.
     pub(super) x: Vec<Vector4<f64>>,
     /// The dual p (equilibrated rows), strictly feasible for every member.
-    pub(super) dual: Vector5<f64>,
+    pub(super) dual: SVector<f64, M>,
 }
 
 /// A restricted SOCP: the members, the target, and the projector onto the dual directions the
 /// members do not see (zero, or the complement of their span, where p stays zero).
-pub(super) struct Restriction<'a> {
-    pub(super) members: &'a [Member],
-    pub(super) de: Vector5<f64>,
-    pub(super) null: Matrix5<f64>,
+pub(super) struct Restriction<'a, const M: usize> {
+    pub(super) members: &'a [Member<M>],
+    pub(super) de: SVector<f64, M>,
+    pub(super) null: SMatrix<f64, M, M>,
 }
 
 /// `m + rho null` with rho the largest diagonal entry of m: the directions of `null` get a
 /// well-scaled curvature (the right-hand sides have no component there).
-pub(super) fn regularize(m: Matrix5<f64>, null: &Matrix5<f64>) -> Matrix5<f64> {
+pub(super) fn regularize<const M: usize>(
+    m: SMatrix<f64, M, M>,
+    null: &SMatrix<f64, M, M>,
+) -> SMatrix<f64, M, M> {
     let rho = m.diagonal().amax().max(f64::MIN_POSITIVE);
     m + null * rho
 }
