@@ -13,7 +13,7 @@ use nalgebra::{Matrix3, Vector3, Vector6};
 use crate::math::require_finite_result;
 use crate::{CartesianState, Error, Result};
 
-/// Marker: the inertial frame (the paper's J2000).
+/// Marker: the inertial frame, EME2000 (mean equator and equinox of J2000.0).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Inertial;
 

@@ -22,9 +22,9 @@ use crate::arrays::{StateArrays, int_out, matrix, matrix_out, vec_out, vector, v
 use crate::elements::classical;
 use crate::errors::{CoreResultExt, invalid_input, scenario_error};
 
-/// Degrees to radians, written as the scenario files are read (`spacing_deg * DEG`), so the same
+/// Degrees to radians, written as the scenario files are read (`spacing_deg * DEG_TO_RAD`), so the same
 /// spacing in degrees gives the same radians bit for bit.
-const DEG: f64 = PI / 180.0;
+const DEG_TO_RAD: f64 = PI / 180.0;
 
 fn parse_solver(s: &str) -> PyResult<SolverKind> {
     s.parse().map_err(|e| invalid_input(format!("{s:?}: {e}")))
@@ -153,7 +153,7 @@ impl PyScenario {
         let config = PlanConfig {
             mu,
             strategy: parse_strategy(strategy)?,
-            ..PlanConfig::new(burn_spacing_deg * DEG, revolutions)
+            ..PlanConfig::new(burn_spacing_deg * DEG_TO_RAD, revolutions)
         }
         .with_solver(parse_solver(solver)?);
         // mu, the spacing and the burn cap, as the planner checks them.

@@ -7,7 +7,7 @@ use serde::Serialize;
 
 use crate::Scenario;
 
-const DEG: f64 = 180.0 / std::f64::consts::PI;
+const RAD_TO_DEG: f64 = 180.0 / std::f64::consts::PI;
 
 /// The whole report.
 #[derive(Debug, Serialize)]
@@ -169,7 +169,7 @@ pub fn plan_report(scenario: &Scenario, plan: &Plan) -> nsel_core::Result<PlanRe
         strategy: config.strategy.as_str(),
         solver: config.solver.kind.as_str(),
         mu_km3_s2: config.mu * 1e-9,
-        burn_spacing_deg: config.burn_spacing * DEG,
+        burn_spacing_deg: config.burn_spacing * RAD_TO_DEG,
         burns_per_revolution: nsel_core::plan::burn_count(config.burn_spacing)?,
         converged: plan.converged(),
         tolerance: ToleranceJson {
@@ -199,7 +199,7 @@ pub fn plan_report(scenario: &Scenario, plan: &Plan) -> nsel_core::Result<PlanRe
             .map(|b| BurnJson {
                 revolution: b.revolution,
                 index: b.index,
-                longitude_deg: b.longitude * DEG,
+                longitude_deg: b.longitude * RAD_TO_DEG,
                 t_s: b.t,
                 dv_rtn_m_s: b.dv_local.to_array(),
                 dv_eci_m_s: b.dv_inertial.to_array(),
@@ -209,9 +209,9 @@ pub fn plan_report(scenario: &Scenario, plan: &Plan) -> nsel_core::Result<PlanRe
         final_error: FinalErrorJson {
             a_m: err.a,
             e: err.e,
-            i_deg: err.i * DEG,
-            raan_deg: err.raan * DEG,
-            argp_deg: err.argp * DEG,
+            i_deg: err.i * RAD_TO_DEG,
+            raan_deg: err.raan * RAD_TO_DEG,
+            argp_deg: err.argp * RAD_TO_DEG,
         },
         final_error_nonsingular: NonsingularErrorJson {
             a_m: ns[0],
@@ -231,10 +231,10 @@ pub fn plan_report(scenario: &Scenario, plan: &Plan) -> nsel_core::Result<PlanRe
                 t_s: h.t,
                 a_m: h.classical.a,
                 e: h.classical.e,
-                i_deg: h.classical.i * DEG,
-                raan_deg: h.classical.raan * DEG,
-                argp_deg: h.classical.argp * DEG,
-                f_deg: h.classical.f * DEG,
+                i_deg: h.classical.i * RAD_TO_DEG,
+                raan_deg: h.classical.raan * RAD_TO_DEG,
+                argp_deg: h.classical.argp * RAD_TO_DEG,
+                f_deg: h.classical.f * RAD_TO_DEG,
             })
             .collect(),
     })

@@ -33,7 +33,7 @@ pub struct Scenario {
     pub config: PlanConfig,
 }
 
-const DEG: f64 = std::f64::consts::PI / 180.0;
+const DEG_TO_RAD: f64 = std::f64::consts::PI / 180.0;
 
 /// Largest scenario file read, bytes (1 MiB: a scenario is a few hundred bytes).
 pub const MAX_SCENARIO_BYTES: u64 = 1 << 20;
@@ -294,10 +294,10 @@ impl Builder {
                 t.i_deg,
                 |x| (0.0..180.0).contains(&x),
                 "0 <= i_deg < 180",
-            )? * DEG,
-            raan: self.required("initial.raan_deg", t.raan_deg)? * DEG,
-            argp: self.required("initial.argp_deg", t.argp_deg)? * DEG,
-            f: self.required("initial.f_deg", t.f_deg)? * DEG,
+            )? * DEG_TO_RAD,
+            raan: self.required("initial.raan_deg", t.raan_deg)? * DEG_TO_RAD,
+            argp: self.required("initial.argp_deg", t.argp_deg)? * DEG_TO_RAD,
+            f: self.required("initial.f_deg", t.f_deg)? * DEG_TO_RAD,
         };
         c.to_nonsingular()
             .map_err(|e| self.value_error("initial", e.to_string()))?;
@@ -333,9 +333,9 @@ impl Builder {
                     t.i_deg,
                     |x| (0.0..180.0).contains(&x),
                     "0 <= i_deg < 180",
-                )? * DEG,
-                self.required("target.raan_deg", t.raan_deg)? * DEG,
-                self.required("target.argp_deg", t.argp_deg)? * DEG,
+                )? * DEG_TO_RAD,
+                self.required("target.raan_deg", t.raan_deg)? * DEG_TO_RAD,
+                self.required("target.argp_deg", t.argp_deg)? * DEG_TO_RAD,
             )
         };
         result.map_err(|e| self.value_error("target", e.to_string()))
@@ -354,9 +354,9 @@ impl Builder {
         let delta = [
             get("change.da_km", c.da_km)? * 1e3,
             get("change.de", c.de)?,
-            get("change.di_deg", c.di_deg)? * DEG,
-            get("change.draan_deg", c.draan_deg)? * DEG,
-            get("change.dargp_deg", c.dargp_deg)? * DEG,
+            get("change.di_deg", c.di_deg)? * DEG_TO_RAD,
+            get("change.draan_deg", c.draan_deg)? * DEG_TO_RAD,
+            get("change.dargp_deg", c.dargp_deg)? * DEG_TO_RAD,
         ];
         TargetElements::from_classical_change(initial, delta)
             .map_err(|e| self.value_error("change", format!("the target it gives is invalid: {e}")))
@@ -376,7 +376,7 @@ impl Builder {
         let revolutions = usize::try_from(revolutions).unwrap_or(usize::MAX);
         let mut config = PlanConfig {
             mu,
-            ..PlanConfig::new(spacing_deg * DEG, revolutions)
+            ..PlanConfig::new(spacing_deg * DEG_TO_RAD, revolutions)
         };
         if let Some(s) = &p.strategy {
             config.strategy = s

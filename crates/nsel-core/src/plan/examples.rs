@@ -7,7 +7,7 @@ use crate::{ClassicalElements, Error, Result};
 
 /// A correction problem: where the spacecraft is, where it should be, and how to get there.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Scenario {
+pub struct PaperExample {
     /// Initial osculating classical elements.
     pub initial: ClassicalElements,
     /// Target classical elements (a, e, i, raan, argp); f is not controlled and is ignored.
@@ -18,7 +18,7 @@ pub struct Scenario {
     pub revolutions: usize,
 }
 
-impl Scenario {
+impl PaperExample {
     /// The target as controlled nonsingular elements.
     ///
     /// # Errors
@@ -34,7 +34,7 @@ impl Scenario {
 ///
 /// # Errors
 /// [`Error::OutOfDomain`] for any other `k`.
-pub fn paper_example(k: u32) -> Result<Scenario> {
+pub fn paper_example(k: u32) -> Result<PaperExample> {
     let deg = PI / 180.0;
     let a = 42_164.0e3;
     let coe = |a, e, i_deg: f64, raan_deg: f64, argp_deg: f64| ClassicalElements {
@@ -72,7 +72,7 @@ pub fn paper_example(k: u32) -> Result<Scenario> {
             });
         }
     };
-    Ok(Scenario {
+    Ok(PaperExample {
         initial,
         target,
         burn_spacing: spacing_deg * deg,
