@@ -411,13 +411,29 @@ impl<const M: usize> ImpulseProblem<M> {
         status: SolverStatus,
         iterations: u32,
     ) -> Result<ImpulseSolution> {
-        let mut v = v.to_vec();
+        self.finish_owned(v.to_vec(), p, None, status, iterations)
+    }
+
+    /// As [`ImpulseProblem::finish`], taking the primal by value, and optionally the largest
+    /// `||B'_j^T p||^2` over all burns when the solver has just computed it for this p (the
+    /// structured solver's last scan): the pass over B is then one dot product per column
+    /// shorter. The scan sums in the order of nalgebra's dot product for every M but 4, so the
+    /// result is the same to the bit (for M = 4 to round-off).
+    pub(crate) fn finish_owned(
+        &self,
+        mut v: Vec<f64>,
+        p: &SVector<f64, M>,
+        dual_norm2_max: Option<f64>,
+        status: SolverStatus,
+        iterations: u32,
+    ) -> Result<ImpulseSolution> {
         let correction = self.gram_pseudo_inverse(&(self.de - self.times(&v)));
         // One pass: apply the least-norm correction B'^T w, and gather B'v, the cost and the
         // largest ||B'_j^T p|| (the dual feasibility of p).
         let mut bv = SVector::<f64, M>::zeros();
         let mut cost_scaled = 0.0;
         let mut worst: f64 = 0.0;
+        let score = dual_norm2_max.is_none();
         for (burn, vj) in self
             .b
             .as_slice()
@@ -429,13 +445,15 @@ impl<const M: usize> ImpulseProblem<M> {
                 let col = SVector::<f64, M>::from_column_slice(col);
                 *x += col.dot(&correction);
                 bv += col * *x;
-                let g = col.dot(p);
-                dual_norm2 += g * g;
+                if score {
+                    let g = col.dot(p);
+                    dual_norm2 += g * g;
+                }
             }
             cost_scaled += sqrt(vj[0] * vj[0] + vj[1] * vj[1] + vj[2] * vj[2]);
             worst = worst.max(dual_norm2);
         }
-        let worst = sqrt(worst);
+        let worst = sqrt(dual_norm2_max.unwrap_or(worst));
         let constraint_residual = {
             let (r, norm) = ((self.de - bv).norm(), self.de.norm());
             if norm > 0.0 { r / norm } else { r }
@@ -467,7 +485,12 @@ impl<const M: usize> ImpulseProblem<M> {
     /// `B' v` for a scaled primal `v` (3N values).
     fn times(&self, v: &[f64]) -> SVector<f64, M> {
         let mut out = SVector::zeros();
+        // A solver's primal is zero outside its active burns; a zero term would add a signed zero,
+        // which leaves the sum as it is (B is finite), so it is skipped.
         for (col, x) in self.b.as_slice().chunks_exact(M).zip(v) {
+            if *x == 0.0 {
+                continue;
+            }
             out += SVector::<f64, M>::from_column_slice(col) * *x;
         }
         out

@@ -183,10 +183,12 @@ pub fn solve_structured<const M: usize>(
     if set.insert(search.b, grid, &face) > 0 {
         restricted = search.converge(&mut set, grid, fine)?;
     }
-    let v = set.primal(&restricted);
-    problem.finish(
-        &v,
+    // The last scan scored every burn against this dual, in the order `finish` would.
+    let dual_norm2_max = search.scores.iter().copied().fold(0.0, f64::max);
+    problem.finish_owned(
+        set.primal(&restricted),
         &restricted.dual,
+        Some(dual_norm2_max),
         SolverStatus::Solved,
         search.iterations,
     )
