@@ -180,37 +180,62 @@ impl<const M: usize> ImpulseProblem<M> {
             });
         }
         // One pass for finiteness, the row maxima and which rows rise above round-off (B is
-        // column-major, M rows).
+        // column-major, M rows). The finiteness test is a flag per column, not a branch per entry;
+        // a bad column is searched again for its first non-finite entry.
         let mut row_max = [0.0f64; M];
         let mut moved = [false; M];
         for col in b.as_slice().chunks_exact(M) {
-            let mut norm2 = 0.0;
+            let (mut norm2, mut finite) = (0.0, true);
             for &x in col {
-                if !x.is_finite() {
-                    return Err(Error::NonFinite {
-                        field: "B",
-                        value: x,
-                    });
-                }
+                finite &= x.is_finite();
                 norm2 += x * x;
+            }
+            if !finite {
+                let value = col
+                    .iter()
+                    .copied()
+                    .find(|x| !x.is_finite())
+                    .unwrap_or(f64::NAN);
+                return Err(Error::NonFinite { field: "B", value });
             }
             let floor = ROUND_OFF * sqrt(norm2);
             for ((m, moves), &x) in row_max.iter_mut().zip(&mut moved).zip(col) {
-                *m = m.max(x.abs());
-                *moves |= x.abs() > floor;
+                // `m.max(a)` for a finite a >= 0, without the NaN handling.
+                let a = x.abs();
+                if a > *m {
+                    *m = a;
+                }
+                *moves |= a > floor;
             }
         }
         let dropped = (0..M)
             .filter(|&i| !moved[i])
             .fold(RowSet::EMPTY, RowSet::with);
-        let row_scale = SVector::from_fn(|i, _| if moved[i] { 1.0 / row_max[i] } else { 0.0 });
-        // The scaled copy and its Gram matrix B' B'^T in one pass.
+        let scale: [f64; M] =
+            core::array::from_fn(|i| if moved[i] { 1.0 / row_max[i] } else { 0.0 });
+        let row_scale = SVector::from(scale);
+        // The scaled copy and its Gram matrix B' B'^T in one pass, the upper triangle in local
+        // accumulators (row by row, each summed over the burns in order).
         let mut values = Vec::with_capacity(b.len());
-        let mut gram = SMatrix::<f64, M, M>::zeros();
+        let mut upper = [0.0f64; MAX_ROWS * (MAX_ROWS + 1) / 2];
         for col in b.as_slice().chunks_exact(M) {
-            let c: [f64; M] = core::array::from_fn(|i| col[i] * row_scale[i]);
-            accumulate_gram(&mut gram, &c);
+            let c: [f64; M] = core::array::from_fn(|i| col[i] * scale[i]);
+            let mut k = 0;
+            for i in 0..M {
+                for j in i..M {
+                    upper[k] += c[i] * c[j];
+                    k += 1;
+                }
+            }
             values.extend_from_slice(&c);
+        }
+        let mut gram = SMatrix::<f64, M, M>::zeros();
+        let mut k = 0;
+        for i in 0..M {
+            for j in i..M {
+                gram[(i, j)] = upper[k];
+                k += 1;
+            }
         }
         let scaled = DMatrix::from_vec(M, b.ncols(), values);
         let (eigenvalues, eigenvectors) = symmetric_eigen(&gram);
@@ -508,15 +533,6 @@ impl<const M: usize> ImpulseProblem<M> {
             }
         }
         out
-    }
-}
-
-/// Adds `c c^T` to the upper triangle of an M x M Gram matrix, row by row.
-fn accumulate_gram<const M: usize>(gram: &mut SMatrix<f64, M, M>, c: &[f64; M]) {
-    for i in 0..M {
-        for j in i..M {
-            gram[(i, j)] += c[i] * c[j];
-        }
     }
 }
 
