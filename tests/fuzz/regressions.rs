@@ -59,7 +59,7 @@ fn assert_both_certified(b: &DMatrix<f64>, de: &Vector5<f64>) {
     let broken: Vec<String> = [SolverKind::Structured, SolverKind::Clarabel]
         .into_iter()
         .filter_map(|solver| {
-            let outcome = solve_impulses(b, de, solver).map_err(|e| format!("{e:?}"));
+            let outcome = solve_impulses(b, de.as_slice(), solver).map_err(|e| format!("{e:?}"));
             outcome
                 .and_then(|sol| check_solution(b, de, &Vector5::zeros(), &sol))
                 .err()

@@ -75,7 +75,7 @@ fn solve_impulses_arbitrary() {
                     0 => 0.0,
                     _ => b.any_float(),
                 });
-                match solve_impulses(&m, &de, solver) {
+                match solve_impulses(&m, de.as_slice(), solver) {
                     Ok(sol) => {
                         if let Err(broken) = check_solution(&m, &de, &Vector5::zeros(), &sol) {
                             if !is_open_defect(solver, &m, &de, &sol) {

@@ -23,9 +23,9 @@ use crate::arrays::{StateArrays, int_out, matrix, matrix_out, vec_out, vector, v
 use crate::elements::classical;
 use crate::errors::{CoreError, CoreResultExt, invalid_input, scenario_error};
 
-/// Degrees to radians, written as the scenario files are read (`spacing_deg * DEG`), so the same
+/// Degrees to radians, written as the scenario files are read (`spacing_deg * DEG_TO_RAD`), so the same
 /// spacing in degrees gives the same radians bit for bit.
-const DEG: f64 = PI / 180.0;
+const DEG_TO_RAD: f64 = PI / 180.0;
 
 fn parse_solver(s: &str) -> PyResult<SolverKind> {
     s.parse().map_err(|e| invalid_input(format!("{s:?}: {e}")))
@@ -189,7 +189,7 @@ impl PyScenario {
         let config = PlanConfig {
             mu,
             strategy: parse_strategy(strategy)?,
-            ..PlanConfig::new(burn_spacing_deg * DEG, revolutions)
+            ..PlanConfig::new(burn_spacing_deg * DEG_TO_RAD, revolutions)
         }
         .with_solver(parse_solver(solver)?);
         // mu, the spacing and the burn cap, as the planner checks them.
@@ -833,7 +833,7 @@ pub(crate) fn solve_impulses<'py>(
     let de = nsel_core::nalgebra::Vector5::from(vector::<5>(de, "de")?);
     let kind = parse_solver(solver)?;
     let solution = py
-        .detach(move || nsel_core::plan::solve_impulses(&b, &de, kind))
+        .detach(move || nsel_core::plan::solve_impulses(&b, de.as_slice(), kind))
         .py()?;
     let n = solution.dv.len();
     let dv = matrix_out(py, n, 3, |i, j| solution.dv[i][j]);
