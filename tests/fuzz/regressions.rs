@@ -33,7 +33,6 @@ fn scenario_whose_state_overflows_is_refused() {
 /// 1.29379897954e-5 m/s (1.3e-9 relative): the certificate is not a bound on that plan. The
 /// structured solver fails on the same problem with `NumericalError`.
 #[test]
-#[ignore = "issue 17: Clarabel's lower bound exceeds its cost by 1.3e-9; structured: NumericalError"]
 fn two_opposite_burns_solve_with_a_valid_certificate() {
     #[rustfmt::skip]
     let b = DMatrix::from_column_slice(5, 6, &[
@@ -73,7 +72,6 @@ fn assert_both_certified(b: &DMatrix<f64>, de: &Vector5<f64>) {
 /// orbit apart, a change in xi with round-off in a and psi. Clarabel's lower bound
 /// 8.05493057520 exceeds its cost 8.05493043484 m/s (1.7e-8 relative).
 #[test]
-#[ignore = "issue 17: de just outside range(B): Clarabel's bound exceeds its cost by 1.7e-8"]
 fn two_opposite_burns_change_xi_with_a_valid_certificate() {
     #[rustfmt::skip]
     let b = DMatrix::from_column_slice(5, 6, &[
@@ -102,7 +100,6 @@ fn two_opposite_burns_change_xi_with_a_valid_certificate() {
 /// onto the range of B, but the dual's component along the unreachable direction still adds to
 /// `p . de`, so the bound is not one on the projected problem.
 #[test]
-#[ignore = "issue 17: de just outside range(B): Clarabel's bound exceeds its cost; structured fails"]
 fn one_burn_solves_with_a_valid_certificate() {
     #[rustfmt::skip]
     let b = DMatrix::from_column_slice(5, 3, &[

@@ -2,7 +2,7 @@
 //! not, with both back ends.
 
 use nalgebra::{DMatrix, Vector5};
-use nsel::plan::{ImpulseProblem, ImpulseSolution, SolverKind, control_matrix, solve_impulses};
+use nsel::plan::{SolverKind, control_matrix, solve_impulses};
 use nsel::{ClassicalElements, Error, MU_EARTH};
 
 use crate::budget::{CI_TIME, Counter};
@@ -44,20 +44,6 @@ fn matrix(b: &mut Bytes, n: usize) -> DMatrix<f64> {
     }
 }
 
-/// The open defect of issue 17 that `tests/fuzz/regressions.rs` keeps (ignored): with de outside
-/// the range of B by more than round-off yet within the reachability tolerance, Clarabel's lower
-/// bound exceeds its cost. Skipped here, so that CI does not fail at random on a known defect;
-/// every other broken invariant still fails. Delete this once the regressions pass.
-fn is_open_defect(
-    solver: SolverKind,
-    b: &DMatrix<f64>,
-    de: &Vector5<f64>,
-    sol: &ImpulseSolution,
-) -> bool {
-    let out_of_range = ImpulseProblem::new(b, de).is_ok_and(|p| p.reachability_residual() > 1e-12);
-    solver == SolverKind::Clarabel && sol.lower_bound > sol.cost && out_of_range
-}
-
 /// Arbitrary B and de: an Ok solution meets B dv = de on its kept rows with lower bound <= cost;
 /// an error is one of the kinds `solve_impulses` documents.
 #[test]
@@ -78,9 +64,7 @@ fn solve_impulses_arbitrary() {
                 match solve_impulses(&m, de.as_slice(), solver) {
                     Ok(sol) => {
                         if let Err(broken) = check_solution(&m, &de, &Vector5::zeros(), &sol) {
-                            if !is_open_defect(solver, &m, &de, &sol) {
-                                panic!("{solver}: {broken}\nB = {m:?}\nde = {de:?}");
-                            }
+                            panic!("{solver}: {broken}\nB = {m:?}\nde = {de:?}");
                         }
                     }
                     Err(e) => assert!(
