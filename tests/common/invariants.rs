@@ -9,8 +9,9 @@ use nsel::{CartesianState, Error};
 /// Relative tolerance of `B dv = de` in the equilibrated rows (the solvers accept de up to 1e-8
 /// outside the range of B as reachable).
 pub const CONSTRAINT_TOL: f64 = 1e-7;
-/// Absolute slack of `B dv = de`: a change this small underflows in the equilibration (a de of
-/// 6e-322 m in a reads as no change at all), which is harmless.
+/// Absolute slack of `B dv = de` and of the bound: numbers this small underflow or lose bits in
+/// the equilibration (a de of 6e-322 m in a reads as no change at all; a cost of 2.6e-312 m/s
+/// has 40 bits), which is harmless.
 pub const UNDERFLOW: f64 = 1e-300;
 /// Slack allowed in `lower_bound <= cost`, relative to the cost.
 pub const BOUND_SLACK: f64 = 1e-12;
@@ -35,8 +36,7 @@ pub fn check_solution(
     if let Some(x) = numbers.into_iter().find(|x| !x.is_finite()) {
         return Err(format!("non-finite number {x} in {sol:?}"));
     }
-    if sol.cost < 0.0 || sol.lower_bound > sol.cost + BOUND_SLACK * sol.cost.max(f64::MIN_POSITIVE)
-    {
+    if sol.cost < 0.0 || sol.lower_bound > sol.cost * (1.0 + BOUND_SLACK) + UNDERFLOW {
         return Err(format!(
             "lower bound {:e} above cost {:e}",
             sol.lower_bound, sol.cost
