@@ -85,25 +85,19 @@ pub(crate) fn rows<const K: usize>(
     Ok((rows, shape))
 }
 
-/// A 2-D array with `n_rows` rows, as a (column-major) nalgebra matrix.
+/// A 2-D array with any number of rows, as a (column-major) nalgebra matrix.
 pub(crate) fn matrix(
     ob: &Bound<'_, PyAny>,
     name: &str,
-    n_rows: usize,
 ) -> PyResult<nsel_core::nalgebra::DMatrix<f64>> {
     let array = read(ob, name)?;
     let view = array.as_array();
     match view.shape() {
-        [r, c] if *r == n_rows => {
-            let cols = *c;
-            Ok(nsel_core::nalgebra::DMatrix::from_fn(
-                n_rows,
-                cols,
-                |i, j| view[[i, j]],
-            ))
-        }
+        &[rows, cols] => Ok(nsel_core::nalgebra::DMatrix::from_fn(rows, cols, |i, j| {
+            view[[i, j]]
+        })),
         other => Err(invalid_input(format!(
-            "{name} must have shape ({n_rows}, m), got {}",
+            "{name} must be a 2-D array, got shape {}",
             shape_text(other)
         ))),
     }

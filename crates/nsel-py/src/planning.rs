@@ -19,7 +19,9 @@ use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
 use pyo3::types::PyBytes;
 
-use crate::arrays::{StateArrays, int_out, matrix, matrix_out, vec_out, vector, vector_of};
+use crate::arrays::{
+    StateArrays, int_out, matrix, matrix_out, vec_out, vector, vector_of,
+};
 use crate::elements::classical;
 use crate::errors::{CoreError, CoreResultExt, invalid_input, scenario_error};
 
@@ -796,11 +798,12 @@ type ImpulsesOut<'py> = (Bound<'py, PyArray2<f64>>, f64, f64);
 ///
 /// Parameters
 /// ----------
-/// b : array_like, (5, 3N)
+/// b : array_like, (m, 3N)
 ///     Control matrix (Eq 90): column block [:, 3j:3j+3] maps burn j's dv (radial, in-track,
-///     cross-track) [m/s] to the change in (a [m], xi, eta, zeta, psi).
-/// de : array_like, (5,)
-///     Required change in (a [m], xi, eta, zeta, psi).
+///     cross-track) [m/s] to the change in (a [m], xi, eta, zeta, psi), m = 5; any m from 1 to 6
+///     rows is solved the same way (a sixth row such as the mean longitude, or fewer rows).
+/// de : array_like, (m,)
+///     Required change in the rows of b.
 /// solver : {"structured", "clarabel"}, optional
 ///     The back end (default "structured").
 ///
@@ -829,11 +832,11 @@ pub(crate) fn solve_impulses<'py>(
     de: &Bound<'py, PyAny>,
     solver: &str,
 ) -> PyResult<ImpulsesOut<'py>> {
-    let b = matrix(b, "b", 5)?;
-    let de = nsel_core::nalgebra::Vector5::from(vector::<5>(de, "de")?);
+    let b = matrix(b, "b")?;
+    let de = vector_of(de, "de", &[b.nrows()])?;
     let kind = parse_solver(solver)?;
     let solution = py
-        .detach(move || nsel_core::plan::solve_impulses(&b, de.as_slice(), kind))
+        .detach(move || nsel_core::plan::solve_impulses(&b, &de, kind))
         .py()?;
     let n = solution.dv.len();
     let dv = matrix_out(py, n, 3, |i, j| solution.dv[i][j]);

@@ -80,3 +80,14 @@ def test_ctrl_c_interrupts_a_long_plan() -> None:
             nsel.plan([A_GEO, 0.1, 0.1, 0, 0, 0], [A_GEO + 1e3, 0.1, 0.1, 0, 0], 30.0, 8000)
     finally:
         timer.cancel()
+
+
+def test_solve_impulses_takes_any_row_count() -> None:
+    # Five element rows plus a sixth linear row (the in-track sum), as the phase row will be.
+    b5 = nsel.control_matrix([A_GEO, 0.01, 0.01, 0.01, 0.01, 0.0], 30 * DEG)
+    b6 = np.vstack([b5, np.tile([0.0, 1.0, 0.0], b5.shape[1] // 3)])
+    de = np.array([100.0, 1e-5, -1e-5, 2e-6, 0.0, 0.01])
+    costs = [nsel.solve_impulses(b6, de, solver=s)[1] for s in ("structured", "clarabel")]
+    assert costs[0] == pytest.approx(costs[1], rel=1e-8)
+    with pytest.raises(nsel.InvalidInputError, match="de"):
+        nsel.solve_impulses(b6, de[:5])
