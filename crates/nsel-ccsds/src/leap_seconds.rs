@@ -77,6 +77,17 @@ pub(crate) fn utc_to_tai(
     Some(label(year, month, day) + Duration::from_total_nanoseconds(offset_ns))
 }
 
+/// TAI - UTC (s) in force at the TAI instant `tai` (inside a leap second, the value before it);
+/// `None` before 1972.
+pub(crate) fn tai_minus_utc_at(tai: HEpoch) -> Option<i64> {
+    TABLE
+        .iter()
+        .map(|&(y, m, n)| (label(y, m, 1) + n * Unit::Second, n))
+        .take_while(|(start, _)| *start <= tai)
+        .last()
+        .map(|(_, n)| n)
+}
+
 /// The UTC label of a TAI instant: (year, month, day, hour, minute, second, nanosecond), with
 /// second 60 inside a leap second. `None` before 1972.
 pub(crate) fn tai_to_utc(tai: HEpoch) -> Option<(i32, u8, u8, u8, u8, u8, u32)> {

@@ -229,6 +229,14 @@ impl Epoch {
         (self.tai - earlier.tai).to_seconds()
     }
 
+    /// TAI - UTC at this instant, s, from the leap-second table (IERS Bulletin C): 37 s since
+    /// 2017-01-01. Before 1972, where UTC had no whole leap seconds, the first value of the table
+    /// (10 s); inside a leap second, the value before it. For epochs after the table's last entry
+    /// this is the last known value: future leap seconds are not announced yet.
+    pub fn tai_minus_utc_s(self) -> f64 {
+        leap_seconds::tai_minus_utc_at(self.tai).unwrap_or(10) as f64
+    }
+
     /// ISO 8601 in UTC without suffix, with nanoseconds: `2027-01-01T00:00:00.000000000`. An
     /// instant inside a leap second is written `23:59:60.xxx`. This is the form of CCSDS messages.
     pub fn format_utc(self) -> String {
@@ -408,6 +416,16 @@ mod tests {
             utc("2026-12-31T23:59:59")
         );
         assert!(Epoch::from_unix_seconds(-86_400 * 365 * 10).is_err());
+    }
+
+    #[test]
+    fn tai_minus_utc_follows_the_leap_second_table() {
+        assert_eq!(utc("2027-01-01T00:00:00").tai_minus_utc_s(), 37.0);
+        assert_eq!(utc("2016-07-01T12:00:00").tai_minus_utc_s(), 36.0);
+        assert_eq!(utc("2016-12-31T23:59:59").tai_minus_utc_s(), 36.0);
+        assert_eq!(utc("2016-12-31T23:59:60.5").tai_minus_utc_s(), 36.0);
+        assert_eq!(utc("2017-01-01T00:00:00").tai_minus_utc_s(), 37.0);
+        assert_eq!(utc("1972-01-01T00:00:00").tai_minus_utc_s(), 10.0);
     }
 
     #[test]
