@@ -211,6 +211,7 @@ impl PyScenario {
                     isp_s,
                     ..Spacecraft::default()
                 },
+                dynamics: nsel_scenario::Dynamics::default(),
                 min_burn_m_s: DEFAULT_MIN_BURN_M_S,
                 initial: Initial::Classical(initial),
                 target,

@@ -41,6 +41,16 @@ pub enum ScenarioError {
         /// How to add them.
         hint: String,
     },
+    /// A call argument outside its range (`duration_s`, `step_s` of a propagation): a usage
+    /// problem, the CLI's exit code 2.
+    Argument {
+        /// The argument.
+        name: &'static str,
+        /// The problem.
+        problem: String,
+    },
+    /// The perturbed propagation failed (nsel-sim).
+    Sim(nsel_sim::Error),
     /// A CCSDS message could not be written (a value the standard does not allow).
     Message(nsel_ccsds::Error),
     /// The planner or the element conversions failed.
@@ -62,15 +72,22 @@ impl ScenarioError {
         matches!(self, Self::Io { .. })
     }
 
-    /// Whether the error is a missing key for an output (the CLI's exit code 2, usage).
+    /// Whether the error is a missing key for an output or an argument out of range (the CLI's
+    /// exit code 2, usage).
     pub fn is_usage(&self) -> bool {
-        matches!(self, Self::Needs { .. })
+        matches!(self, Self::Needs { .. } | Self::Argument { .. })
     }
 }
 
 impl From<nsel_ccsds::Error> for ScenarioError {
     fn from(e: nsel_ccsds::Error) -> Self {
         Self::Message(e)
+    }
+}
+
+impl From<nsel_sim::Error> for ScenarioError {
+    fn from(e: nsel_sim::Error) -> Self {
+        Self::Sim(e)
     }
 }
 
@@ -97,6 +114,8 @@ impl fmt::Display for ScenarioError {
             Self::Needs { output, keys, hint } => {
                 write!(f, "{output} needs {keys}: {hint}")
             }
+            Self::Argument { name, problem } => write!(f, "{name}: {problem}"),
+            Self::Sim(e) => write!(f, "propagation: {e}"),
             Self::Message(e) => write!(f, "{e}"),
             Self::Core(e) => write!(f, "{e}"),
         }
@@ -108,6 +127,7 @@ impl std::error::Error for ScenarioError {
         match self {
             Self::Message(e) => Some(e),
             Self::Core(e) => Some(e),
+            Self::Sim(e) => Some(e),
             _ => None,
         }
     }

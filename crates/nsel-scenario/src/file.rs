@@ -14,6 +14,18 @@ pub(crate) struct ScenarioFile {
     pub change: Option<ChangeTable>,
     pub plan: Option<PlanTable>,
     pub spacecraft: Option<SpacecraftTable>,
+    pub dynamics: Option<DynamicsTable>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct DynamicsTable {
+    pub model: Option<String>,
+    pub gravity: Option<[i64; 2]>,
+    pub sun: Option<bool>,
+    pub moon: Option<bool>,
+    pub srp: Option<bool>,
+    pub ut1_minus_utc_s: Option<f64>,
 }
 
 #[derive(Debug, Deserialize)]

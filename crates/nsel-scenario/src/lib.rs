@@ -6,14 +6,17 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+mod dynamics;
 mod epoch_serde;
 mod error;
 mod file;
 pub mod messages;
+pub mod propagate;
 pub mod report;
 mod scenario;
 mod spacecraft;
 
+pub use dynamics::{Dynamics, MAX_GRAVITY_DEGREE, Model};
 pub use error::ScenarioError;
 pub use nsel_ccsds::Epoch;
 pub use scenario::{DEFAULT_MIN_BURN_M_S, Initial, MAX_SCENARIO_BYTES, Scenario, config_error_key};

@@ -52,7 +52,7 @@ pub fn creation_date_now() -> Result<Epoch, ScenarioError> {
     Epoch::from_unix_seconds(seconds).map_err(|e| bad(e.to_string()))
 }
 
-fn needs(output: &'static str, keys: &str, hint: &str) -> ScenarioError {
+pub(crate) fn needs(output: &'static str, keys: &str, hint: &str) -> ScenarioError {
     ScenarioError::Needs {
         output,
         keys: keys.to_string(),

@@ -10,8 +10,9 @@ use nsel_core::plan::{
 use nsel_core::{CartesianState, ClassicalElements, MU_EARTH, Num};
 
 use crate::ScenarioError;
+use crate::dynamics::{Dynamics, Model};
 use crate::file::{
-    ChangeTable, InitialTable, PlanTable, ScenarioFile, SpacecraftTable, TargetTable,
+    ChangeTable, DynamicsTable, InitialTable, PlanTable, ScenarioFile, SpacecraftTable, TargetTable,
 };
 use crate::spacecraft::Spacecraft;
 
@@ -35,6 +36,9 @@ pub struct Scenario {
     pub epoch: Option<Epoch>,
     /// The spacecraft: names, mass, thrusters, solar-pressure properties.
     pub spacecraft: Spacecraft,
+    /// The `[dynamics]` table (default two-body): the model of `nsel propagate`. Planning is
+    /// two-body whatever it says, for now.
+    pub dynamics: Dynamics,
     /// Burns below this magnitude are left out of written OPMs, m/s (default 1e-6).
     pub min_burn_m_s: f64,
     /// Where the deputy starts.
@@ -126,6 +130,7 @@ impl Scenario {
             name: Some(format!("paper-example-{k}")),
             epoch: None,
             spacecraft: Spacecraft::default(),
+            dynamics: Dynamics::default(),
             min_burn_m_s: DEFAULT_MIN_BURN_M_S,
             initial: Initial::Classical(s.initial),
             target: s.target_elements()?,
@@ -317,10 +322,12 @@ impl Builder {
             None => DEFAULT_MIN_BURN_M_S,
             some => self.ranged("plan.min_burn_m_s", some, |x| x >= 0.0, "must be >= 0")?,
         };
+        let dynamics = self.dynamics(file.dynamics.as_ref(), &spacecraft, epoch.is_some())?;
         Ok(Scenario {
             name: file.name,
             epoch,
             spacecraft,
+            dynamics,
             min_burn_m_s,
             initial,
             target,
@@ -395,6 +402,71 @@ impl Builder {
             },
             cr: positive("spacecraft.cr", t.cr)?,
         })
+    }
+
+    /// The `[dynamics]` table, with what the model needs from the rest of the scenario.
+    fn dynamics(
+        &self,
+        t: Option<&DynamicsTable>,
+        spacecraft: &Spacecraft,
+        has_epoch: bool,
+    ) -> Result<Dynamics, ScenarioError> {
+        let Some(t) = t else {
+            return Ok(Dynamics::default());
+        };
+        let mut d = Dynamics::default();
+        if let Some(m) = &t.model {
+            d.model = m
+                .parse::<Model>()
+                .map_err(|e| self.value_error("dynamics.model", format!("{m:?}: {e}")))?;
+        }
+        if d.model == Model::TwoBody {
+            let perturbed_only = [
+                ("dynamics.gravity", t.gravity.is_some()),
+                ("dynamics.sun", t.sun.is_some()),
+                ("dynamics.moon", t.moon.is_some()),
+                ("dynamics.srp", t.srp.is_some()),
+            ];
+            if let Some((key, _)) = perturbed_only.iter().find(|(_, given)| *given) {
+                return Err(self.key_error(
+                    key,
+                    "applies to `model = \"perturbed\"` only (the model is two-body)",
+                ));
+            }
+        }
+        if let Some([n, m]) = t.gravity {
+            let as_usize = |x: i64| usize::try_from(x).unwrap_or(usize::MAX);
+            d.gravity = (as_usize(n), as_usize(m));
+            if let Some(problem) = Dynamics::gravity_problem(d.gravity) {
+                return Err(self.value_error("dynamics.gravity", problem));
+            }
+        }
+        d.sun = t.sun.unwrap_or(d.sun);
+        d.moon = t.moon.unwrap_or(d.moon);
+        d.srp = t.srp.unwrap_or(d.srp);
+        if let Some(x) = t.ut1_minus_utc_s {
+            d.ut1_minus_utc_s = self.ranged(
+                "dynamics.ut1_minus_utc_s",
+                Some(x),
+                |x| x.abs() < 0.9,
+                "|UT1 - UTC| < 0.9 s",
+            )?;
+        }
+        if d.model == Model::Perturbed {
+            if !has_epoch {
+                return Err(self.key_error(
+                    "epoch",
+                    "missing key: the perturbed model needs the epoch (the Sun, the Moon and the Earth's rotation depend on it); add `epoch = \"2027-01-01T00:00:00 UTC\"` at the top of the scenario, or start from an OPM",
+                ));
+            }
+            d.force_selection(spacecraft).map_err(|key| {
+                self.key_error(
+                    key,
+                    "missing key: solar radiation pressure needs the spacecraft's mass_kg, srp_area_m2 and cr in [spacecraft] (or set `srp = false` in [dynamics])",
+                )
+            })?;
+        }
+        Ok(d)
     }
 
     fn initial(&self, t: &InitialTable, mu: f64) -> Result<Initial, ScenarioError> {

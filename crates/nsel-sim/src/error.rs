@@ -4,7 +4,7 @@
 pub type Result<T> = core::result::Result<T, Error>;
 
 /// Everything that can go wrong in the simulation layer.
-#[derive(Debug, thiserror::Error)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum Error {
     /// An element conversion of nsel-core failed (for example a hyperbolic state).
