@@ -5,6 +5,7 @@
 //! not writable, 74 stdout not writable.
 #![forbid(unsafe_code)]
 
+mod drift_output;
 mod output;
 mod plot;
 
@@ -14,7 +15,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand, ValueEnum};
 use nsel_core::plan::{SolverKind, Strategy};
 use nsel_core::validation::{linear_map_accuracy, table1_chief, table1_deputy};
-use nsel_scenario::{Epoch, Scenario, ScenarioError, messages, report};
+use nsel_scenario::{Epoch, Scenario, ScenarioError, SimError, messages, propagate, report};
 
 /// Fuel-optimal N-impulse maneuver planning with nonsingular elements (Anderson & Schaub 2012).
 #[derive(Parser, Debug)]
@@ -30,6 +31,35 @@ enum Command {
     Plan(PlanArgs),
     /// Reproduce Sec II.D (Table 1): accuracy of the linear map and of HCW over 5 orbits.
     Validate(ValidateArgs),
+    /// Free drift of the scenario's initial state (no burns) through its [dynamics] model, with
+    /// the sub-satellite point and the elements at each sample. Needs the scenario's epoch.
+    Propagate(PropagateArgs),
+}
+
+#[derive(clap::Args, Debug)]
+#[command(allow_negative_numbers = true)]
+struct PropagateArgs {
+    /// Scenario file (TOML, or JSON with a .json extension); see docs/dynamics.md.
+    scenario: PathBuf,
+    /// Span, days (> 0, at most 36525).
+    #[arg(long, value_name = "D")]
+    days: f64,
+    /// Sample step, s (>= 1; at most 10^7 samples).
+    #[arg(long, default_value_t = 600.0, value_name = "S")]
+    step_s: f64,
+    /// Output format: table, json, csv or oem.
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    format: Format,
+    /// Write the output to FILE instead of stdout.
+    #[arg(short, long, value_name = "FILE")]
+    output: Option<PathBuf>,
+    /// Write SVG figures (longitude.svg, vectors.svg) into DIR.
+    #[arg(long, value_name = "DIR")]
+    plot: Option<PathBuf>,
+    /// CREATION_DATE of the OEM, e.g. "2027-01-01T00:00:00 UTC" (default: SOURCE_DATE_EPOCH
+    /// when set, else now).
+    #[arg(long, value_name = "EPOCH")]
+    creation_date: Option<String>,
 }
 
 #[derive(clap::Args, Debug)]
@@ -85,13 +115,13 @@ enum Format {
     Table,
     /// The JSON report.
     Json,
-    /// One row per burn (plan only).
+    /// One row per burn (plan) or per sample (propagate).
     Csv,
     /// A CCSDS OPM (KVN 3.0): the initial state and one maneuver block per burn (plan only; needs
     /// an epoch and the scenario keys spacecraft.mass_kg and spacecraft.isp_s).
     Opm,
-    /// A CCSDS OEM (KVN 3.0) of the executed trajectory, every --step-s (plan only; needs an
-    /// epoch).
+    /// A CCSDS OEM (KVN 3.0) of the executed (plan) or drifting (propagate) trajectory, every
+    /// --step-s (needs an epoch).
     Oem,
 }
 
@@ -159,6 +189,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Plan(args) => run_plan(&args),
         Command::Validate(args) => run_validate(&args),
+        Command::Propagate(args) => run_propagate(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -205,13 +236,7 @@ fn run_plan(args: &PlanArgs) -> Result<(), Failure> {
         }
         Format::Csv => output::plan_csv(&plan),
         Format::Opm | Format::Oem => {
-            let created = match &args.creation_date {
-                Some(text) => Epoch::parse(text).map_err(|e| Failure {
-                    code: 2,
-                    message: format!("--creation-date: {e}"),
-                })?,
-                None => messages::creation_date_now()?,
-            };
+            let created = creation_date(args.creation_date.as_deref())?;
             let context = |e: ScenarioError| match e {
                 ScenarioError::Core(e) => core_failure(&origin, e),
                 other => {
@@ -247,6 +272,86 @@ fn run_plan(args: &PlanArgs) -> Result<(), Failure> {
             ),
         })
     }
+}
+
+/// The CREATION_DATE of a written message: `--creation-date`, else
+/// [`messages::creation_date_now`].
+fn creation_date(arg: Option<&str>) -> Result<Epoch, Failure> {
+    match arg {
+        Some(text) => Epoch::parse(text).map_err(|e| Failure {
+            code: 2,
+            message: format!("--creation-date: {e}"),
+        }),
+        None => Ok(messages::creation_date_now()?),
+    }
+}
+
+/// A propagation failure: its arguments under their option names (usage, 2), integration
+/// failures 1, invalid model parameters 65.
+fn propagation_failure(origin: &str, args: &PropagateArgs, e: ScenarioError) -> Failure {
+    match e {
+        ScenarioError::Argument {
+            name: "duration_s", ..
+        } => Failure {
+            code: 2,
+            message: format!(
+                "--days: {} is out of range: must be > 0 and at most 36525 (100 years)",
+                args.days
+            ),
+        },
+        ScenarioError::Argument {
+            name: "step_s",
+            problem,
+        } => Failure {
+            code: 2,
+            message: format!("--step-s: {problem}"),
+        },
+        ScenarioError::Core(e) => core_failure(origin, e),
+        ScenarioError::Sim(e) => Failure {
+            code: if matches!(
+                e,
+                SimError::InvalidParameter { .. } | SimError::DegreeTooHigh { .. }
+            ) {
+                65
+            } else {
+                1
+            },
+            message: format!("{origin}: propagation: {e}"),
+        },
+        other => {
+            let mut f = Failure::from(other);
+            f.message = format!("{origin}: {}", f.message);
+            f
+        }
+    }
+}
+
+fn run_propagate(args: &PropagateArgs) -> Result<(), Failure> {
+    let origin = args.scenario.display().to_string();
+    if args.format == Format::Opm {
+        return Err(Failure {
+            code: 2,
+            message: "propagate: --format opm is not available (table, json, csv or oem)".into(),
+        });
+    }
+    let scenario = Scenario::from_path(&args.scenario)?;
+    let traj = propagate::propagate(&scenario, args.days * 86_400.0, args.step_s)
+        .map_err(|e| propagation_failure(&origin, args, e))?;
+    let text = match args.format {
+        Format::Table => drift_output::trajectory_table(&scenario, &traj),
+        Format::Json => propagate::trajectory_json(&scenario, &traj) + "\n",
+        Format::Csv => drift_output::trajectory_csv(&traj),
+        Format::Oem | Format::Opm => {
+            let created = creation_date(args.creation_date.as_deref())?;
+            messages::trajectory_oem(&scenario, &traj, created)
+                .map_err(|e| propagation_failure(&origin, args, e))?
+        }
+    };
+    if let Some(dir) = &args.plot {
+        plot::write_drift_figures(dir, &scenario, &traj)
+            .map_err(|message| Failure { code: 73, message })?;
+    }
+    emit(args.output.as_deref(), &text)
 }
 
 fn run_validate(args: &ValidateArgs) -> Result<(), Failure> {

@@ -1,11 +1,13 @@
 //! SVG figures in the manner of the paper's: the burn sequence per axis against longitude
-//! (Figs 4, 6, 8) and the classical element errors against time (Figs 5, 7, 9).
+//! (Figs 4, 6, 8) and the classical element errors against time (Figs 5, 7, 9); and, for a free
+//! drift, the sub-satellite point and the eccentricity and inclination vectors against time.
 
 use std::fmt::Write;
 use std::path::Path;
 
 use nsel_core::plan::{ElementErrors, Plan};
 use nsel_scenario::Scenario;
+use nsel_scenario::propagate::{Trajectory, TrajectorySample};
 
 const WIDTH: f64 = 900.0;
 const PANEL_HEIGHT: f64 = 170.0;
@@ -31,19 +33,90 @@ struct Panel {
     mark: Mark,
 }
 
-/// Writes `burns.svg` and `errors.svg` into `dir` (created if needed).
-pub fn write_figures(dir: &Path, scenario: &Scenario, plan: &Plan) -> Result<(), String> {
+/// Writes each (file name, SVG) into `dir` (created if needed).
+fn write_files(dir: &Path, files: &[(&str, String)]) -> Result<(), String> {
     std::fs::create_dir_all(dir)
         .map_err(|e| format!("{}: cannot create the plot directory: {e}", dir.display()))?;
-    let name = scenario.name.as_deref().unwrap_or("scenario");
-    let write = |file: &str, svg: String| {
+    for (file, svg) in files {
         let path = dir.join(file);
-        std::fs::write(&path, svg).map_err(|e| format!("{}: cannot write: {e}", path.display()))
+        std::fs::write(&path, svg).map_err(|e| format!("{}: cannot write: {e}", path.display()))?;
+    }
+    Ok(())
+}
+
+/// Writes `burns.svg` and `errors.svg` into `dir` (created if needed).
+pub fn write_figures(dir: &Path, scenario: &Scenario, plan: &Plan) -> Result<(), String> {
+    let name = scenario.name.as_deref().unwrap_or("scenario");
+    write_files(
+        dir,
+        &[
+            ("burns.svg", burns_figure(name, plan)),
+            (
+                "errors.svg",
+                errors_figure(name, plan, scenario.config.history_step)?,
+            ),
+        ],
+    )
+}
+
+/// Writes `longitude.svg` (sub-satellite longitude and latitude) and `vectors.svg` (the
+/// eccentricity and inclination vectors) of a free drift into `dir`, against time in days.
+pub fn write_drift_figures(
+    dir: &Path,
+    scenario: &Scenario,
+    traj: &Trajectory,
+) -> Result<(), String> {
+    let name = scenario.name.as_deref().unwrap_or("scenario");
+    let days = |s: &TrajectorySample| s.t_s / 86_400.0;
+    let series = |label: &str, y: &dyn Fn(&TrajectorySample) -> f64| Panel {
+        y_label: label.to_string(),
+        points: traj.samples.iter().map(|s| (days(s), y(s))).collect(),
+        mark: Mark::Line,
     };
-    write("burns.svg", burns_figure(name, plan))?;
-    write(
-        "errors.svg",
-        errors_figure(name, plan, scenario.config.history_step)?,
+    let lon = traj.unwrapped_longitude_deg();
+    let longitude = Panel {
+        y_label: "longitude (deg E, unwrapped)".into(),
+        points: traj
+            .samples
+            .iter()
+            .zip(&lon)
+            .map(|(s, l)| (days(s), *l))
+            .collect(),
+        mark: Mark::Line,
+    };
+    let sub_satellite = [longitude, series("latitude (deg)", &|s| s.latitude_deg)];
+    // e vector (e cos(varpi), e sin(varpi)) = (eta, xi); i vector (i sin(raan), -i cos(raan)).
+    let vectors = [
+        series("e_x = e cos(raan+argp)", &|s| s.nonsingular.eta),
+        series("e_y = e sin(raan+argp)", &|s| s.nonsingular.xi),
+        series("i_x = i sin(raan) (deg)", &|s| {
+            (s.classical.i * s.classical.raan.sin()).to_degrees()
+        }),
+        series("i_y = -i cos(raan) (deg)", &|s| {
+            -(s.classical.i * s.classical.raan.cos()).to_degrees()
+        }),
+    ];
+    let model = traj.model.as_str();
+    write_files(
+        dir,
+        &[
+            (
+                "longitude.svg",
+                figure(
+                    &format!("{name}: sub-satellite point, free drift ({model})"),
+                    "time (days)",
+                    &sub_satellite,
+                ),
+            ),
+            (
+                "vectors.svg",
+                figure(
+                    &format!("{name}: eccentricity and inclination vectors, EME2000 ({model})"),
+                    "time (days)",
+                    &vectors,
+                ),
+            ),
+        ],
     )
 }
 

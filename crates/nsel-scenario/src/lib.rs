@@ -18,6 +18,8 @@ mod spacecraft;
 
 pub use dynamics::{Dynamics, MAX_GRAVITY_DEGREE, Model};
 pub use error::ScenarioError;
-pub use nsel_ccsds::Epoch;
+pub use nsel_ccsds::{Epoch, TimeSystem};
+/// The error of the perturbed propagation (nsel-sim), carried by [`ScenarioError::Sim`].
+pub use nsel_sim::Error as SimError;
 pub use scenario::{DEFAULT_MIN_BURN_M_S, Initial, MAX_SCENARIO_BYTES, Scenario, config_error_key};
 pub use spacecraft::Spacecraft;

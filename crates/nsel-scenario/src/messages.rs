@@ -14,6 +14,7 @@ use nsel_core::kepler::propagate;
 use nsel_core::plan::Plan;
 use nsel_core::{CartesianState, Num};
 
+use crate::propagate::Trajectory;
 use crate::{Scenario, ScenarioError};
 
 /// The OEM's interpolation hint: Hermite (positions and velocities) of degree 5, which needs three
@@ -260,5 +261,44 @@ pub fn plan_oem(
         )],
         interpolation: OEM_INTERPOLATION,
         segments,
+    })?)
+}
+
+/// A free drift ([`crate::propagate::propagate`]) as an OEM (KVN, version 3.0, EME2000, UTC):
+/// one segment with every sample.
+///
+/// # Errors
+/// [`ScenarioError::Needs`] without an epoch; [`ScenarioError::Message`] if the writer refuses a
+/// value.
+pub fn trajectory_oem(
+    scenario: &Scenario,
+    trajectory: &Trajectory,
+    creation_date: Epoch,
+) -> Result<String, ScenarioError> {
+    epoch(scenario, "an OEM")?;
+    let states = trajectory
+        .samples
+        .iter()
+        .map(|s| OemState {
+            epoch: s.epoch,
+            r_m: s.state.r.into(),
+            v_m_s: s.state.v.into(),
+            a_m_s2: None,
+        })
+        .collect();
+    let (object_name, object_id) = names(scenario);
+    Ok(write_oem(&OemOut {
+        object_name,
+        object_id,
+        creation_date,
+        comments: vec![format!(
+            "nsel propagate: free drift, {} model, no burns",
+            trajectory.model.as_str()
+        )],
+        interpolation: OEM_INTERPOLATION,
+        segments: vec![OemSegmentOut {
+            comments: Vec::new(),
+            states,
+        }],
     })?)
 }

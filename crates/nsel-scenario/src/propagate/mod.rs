@@ -16,6 +16,10 @@ use nsel_core::{CartesianState, ClassicalElements, MU_EARTH, NonsingularElements
 use nsel_sim::earth::EarthOrientation;
 use nsel_sim::propagator::Perturbed;
 
+mod json;
+
+pub use json::{SampleJson, TrajectoryReport, trajectory_json, trajectory_report};
+
 use crate::dynamics::{Dynamics, Model};
 use crate::messages::needs;
 use crate::{Scenario, ScenarioError, Spacecraft};
