@@ -610,3 +610,130 @@ fn opm_and_oem_formats() {
     assert_eq!(o.status.code(), Some(65), "{}", stderr(&o));
     assert!(stderr(&o).contains("REF_FRAME"), "{}", stderr(&o));
 }
+
+/// A geostationary scenario at about 30 E with the full perturbed model.
+const DRIFT: &str = r#"
+name = "drift"
+epoch = "2027-01-01T00:00:00 UTC"
+[initial]
+a_km = 42164.17
+e = 0.0
+i_deg = 0.0
+raan_deg = 0.0
+argp_deg = 130.0
+f_deg = 0.0
+[change]
+da_km = 1.0
+[plan]
+burn_spacing_deg = 30.0
+revolutions = 1
+[spacecraft]
+mass_kg = 3000.0
+srp_area_m2 = 30.0
+cr = 1.3
+[dynamics]
+model = "perturbed"
+"#;
+
+#[test]
+fn propagate_formats_table_json_csv_oem_and_plots() {
+    let path = scratch("drift.toml");
+    std::fs::write(&path, DRIFT).unwrap();
+    let p = path.to_str().unwrap();
+    let base = ["propagate", p, "--days", "0.5", "--step-s", "3600"];
+    let run = |extra: &[&str]| {
+        let o = nsel(&[&base[..], extra].concat());
+        assert!(o.status.success(), "{extra:?}: {}", stderr(&o));
+        stdout(&o)
+    };
+    let table = run(&[]);
+    assert!(
+        table.contains("perturbed model, 13 samples")
+            && table.contains("mean rate")
+            && table.contains("inclination change")
+            && table.contains("longitude (deg)"),
+        "{table}"
+    );
+    let v: serde_json::Value = serde_json::from_str(&run(&["--format", "json"])).unwrap();
+    assert_eq!(v["model"], "perturbed");
+    let samples = v["samples"].as_array().unwrap();
+    assert_eq!(samples.len(), 13);
+    for key in [
+        "t_s",
+        "epoch_utc",
+        "r_m",
+        "v_m_s",
+        "longitude_deg",
+        "latitude_deg",
+        "a_m",
+        "e",
+        "i_deg",
+        "raan_deg",
+        "argp_deg",
+        "f_deg",
+        "xi",
+        "eta",
+        "zeta",
+        "psi",
+        "lambda_deg",
+    ] {
+        assert!(samples[0].get(key).is_some(), "{key}");
+    }
+    assert_eq!(samples[12]["epoch_utc"], "2027-01-01T12:00:00.000");
+    assert_eq!(samples[0]["r_m"].as_array().unwrap().len(), 3);
+    let lon = samples[0]["longitude_deg"].as_f64().unwrap();
+    assert!((lon - 29.92).abs() < 0.01, "{lon}");
+    let csv = run(&["--format", "csv"]);
+    assert_eq!(csv.lines().count(), 14);
+    assert!(csv.starts_with("t (s),epoch (UTC),x (m)") && csv.contains("longitude (deg)"));
+    let oem = run(&[
+        "--format",
+        "oem",
+        "--creation-date",
+        "2027-01-01T00:00:00 UTC",
+    ]);
+    assert!(oem.contains("REF_FRAME            = EME2000") && oem.contains("free drift"));
+    assert_eq!(oem.matches("META_START").count(), 1);
+    let dir = scratch("drift-plots");
+    run(&["--plot", dir.to_str().unwrap()]);
+    for file in ["longitude.svg", "vectors.svg"] {
+        let svg = std::fs::read_to_string(dir.join(file)).unwrap();
+        assert!(
+            svg.starts_with("<svg") && svg.contains("time (days)"),
+            "{file}"
+        );
+    }
+}
+
+#[test]
+fn propagate_bad_arguments_are_usage_errors() {
+    let path = scratch("drift-args.toml");
+    std::fs::write(&path, DRIFT).unwrap();
+    let p = path.to_str().unwrap();
+    for (args, named) in [
+        (&["--days", "0"][..], "--days"),
+        (&["--days", "-1"][..], "--days"),
+        (&["--days", "40000"][..], "--days"),
+        (&["--days", "1", "--step-s", "0.5"][..], "--step-s"),
+        (&["--days", "1", "--format", "opm"][..], "opm"),
+    ] {
+        let o = nsel(&[&["propagate", p][..], args].concat());
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+        assert!(stderr(&o).contains(named), "{args:?}: {}", stderr(&o));
+    }
+    // Without an epoch: usage (2), naming it; missing SRP keys: bad data (65), naming the key.
+    let no_epoch = scratch("drift-noepoch.toml");
+    std::fs::write(&no_epoch, GOOD).unwrap();
+    let o = nsel(&["propagate", no_epoch.to_str().unwrap(), "--days", "1"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("epoch"), "{}", stderr(&o));
+    let no_area = scratch("drift-noarea.toml");
+    std::fs::write(&no_area, DRIFT.replace("srp_area_m2 = 30.0\n", "")).unwrap();
+    let o = nsel(&["propagate", no_area.to_str().unwrap(), "--days", "1"]);
+    assert_eq!(o.status.code(), Some(65), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("spacecraft.srp_area_m2"),
+        "{}",
+        stderr(&o)
+    );
+}
