@@ -319,3 +319,23 @@ pub(crate) fn scenario_error(e: ScenarioError) -> PyErr {
         ),
     }
 }
+
+/// The Python exception of a propagation error: `InvalidInputError` for arguments, missing
+/// spacecraft keys, invalid model parameters and states that are no bound orbit; `NselError` for
+/// an integration failure.
+pub(crate) fn propagation_error(e: ScenarioError) -> PyErr {
+    use nsel_scenario::SimError;
+    match e {
+        ScenarioError::Core(e) => CoreError::from(e).into(),
+        ScenarioError::Sim(SimError::Core { source }) => CoreError::from(source).into(),
+        ScenarioError::Sim(ref s)
+            if !matches!(
+                s,
+                SimError::InvalidParameter { .. } | SimError::DegreeTooHigh { .. }
+            ) =>
+        {
+            raise(|ex| &ex.nsel, e.to_string(), |_| Ok(()))
+        }
+        other => invalid_input(other.to_string()),
+    }
+}

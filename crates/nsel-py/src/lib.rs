@@ -15,6 +15,7 @@ mod errors;
 mod linear;
 mod messages;
 mod planning;
+mod propagation;
 
 use pyo3::prelude::*;
 
@@ -43,5 +44,9 @@ fn nsel_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<linear::PyAccuracyReport>()?;
     m.add_function(wrap_pyfunction!(messages::read_opm, m)?)?;
     m.add_class::<messages::PyOpm>()?;
+    m.add_function(wrap_pyfunction!(propagation::propagate, m)?)?;
+    m.add_class::<propagation::PyDynamics>()?;
+    m.add_class::<propagation::PySpacecraft>()?;
+    m.add_class::<propagation::PyTrajectory>()?;
     Ok(())
 }

@@ -20,6 +20,7 @@ the same Rust code as the ``nsel`` command line, and ``Plan.to_json()`` is its J
 from nsel._nsel import (
     MU_EARTH,
     AccuracyReport,
+    Dynamics,
     InfeasibleError,
     InvalidInputError,
     NselError,
@@ -31,6 +32,8 @@ from nsel._nsel import (
     ScenarioReadError,
     ShootingError,
     SolverError,
+    Spacecraft,
+    Trajectory,
     __version__,
     cartesian_from_classical,
     cartesian_from_nonsingular,
@@ -44,6 +47,7 @@ from nsel._nsel import (
     nonsingular_from_cartesian,
     nonsingular_from_classical,
     plan,
+    propagate,
     read_opm,
     solve_impulses,
 )
@@ -51,6 +55,7 @@ from nsel._nsel import (
 __all__ = [
     "MU_EARTH",
     "AccuracyReport",
+    "Dynamics",
     "InfeasibleError",
     "InvalidInputError",
     "NselError",
@@ -62,6 +67,8 @@ __all__ = [
     "ScenarioReadError",
     "ShootingError",
     "SolverError",
+    "Spacecraft",
+    "Trajectory",
     "__version__",
     "cartesian_from_classical",
     "cartesian_from_nonsingular",
@@ -75,6 +82,7 @@ __all__ = [
     "nonsingular_from_cartesian",
     "nonsingular_from_classical",
     "plan",
+    "propagate",
     "read_opm",
     "solve_impulses",
 ]

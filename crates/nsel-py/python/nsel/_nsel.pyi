@@ -11,10 +11,12 @@ _F64: TypeAlias = NDArray[np.float64]
 _I64: TypeAlias = NDArray[np.int64]
 _Strategy: TypeAlias = Literal["feedback", "shooting"]
 _Solver: TypeAlias = Literal["structured", "clarabel"]
+_Model: TypeAlias = Literal["perturbed", "two-body"]
 
 __all__ = [
     "MU_EARTH",
     "AccuracyReport",
+    "Dynamics",
     "InfeasibleError",
     "InvalidInputError",
     "NselError",
@@ -26,6 +28,8 @@ __all__ = [
     "ScenarioReadError",
     "ShootingError",
     "SolverError",
+    "Spacecraft",
+    "Trajectory",
     "__version__",
     "cartesian_from_classical",
     "cartesian_from_nonsingular",
@@ -39,6 +43,7 @@ __all__ = [
     "nonsingular_from_cartesian",
     "nonsingular_from_classical",
     "plan",
+    "propagate",
     "read_opm",
     "solve_impulses",
 ]
@@ -292,3 +297,82 @@ class Opm:
 
 def read_opm(path: str | PathLike[str]) -> Opm: ...
 def solve_impulses(b: ArrayLike, de: ArrayLike, solver: _Solver = "structured") -> tuple[_F64, float, float]: ...
+
+# Free drift.
+@final
+class Dynamics:
+    """The dynamical model of a propagation ("perturbed" or "two-body") and its force switches."""
+
+    def __new__(
+        cls,
+        model: _Model = "perturbed",
+        gravity: tuple[int, int] = (8, 8),
+        sun: bool = True,
+        moon: bool = True,
+        srp: bool = True,
+        ut1_minus_utc_s: float = 0.0,
+    ) -> Dynamics: ...
+    @property
+    def model(self) -> str: ...
+    @property
+    def gravity(self) -> tuple[int, int]: ...
+    @property
+    def sun(self) -> bool: ...
+    @property
+    def moon(self) -> bool: ...
+    @property
+    def srp(self) -> bool: ...
+    @property
+    def ut1_minus_utc_s(self) -> float: ...
+
+@final
+class Spacecraft:
+    """Mass [kg], area facing the Sun [m^2] and Cr, for solar radiation pressure."""
+
+    def __new__(
+        cls, mass_kg: float | None = None, srp_area_m2: float | None = None, cr: float | None = None
+    ) -> Spacecraft: ...
+    @property
+    def mass_kg(self) -> float | None: ...
+    @property
+    def srp_area_m2(self) -> float | None: ...
+    @property
+    def cr(self) -> float | None: ...
+
+@final
+class Trajectory:
+    """A sampled free drift: n samples, the first at the start; EME2000, SI units."""
+
+    @property
+    def model(self) -> str: ...
+    @property
+    def mu(self) -> float: ...
+    @property
+    def t(self) -> _F64: ...
+    @property
+    def r(self) -> _F64: ...
+    @property
+    def v(self) -> _F64: ...
+    @property
+    def longitude_deg(self) -> _F64: ...
+    @property
+    def latitude_deg(self) -> _F64: ...
+    @property
+    def epochs(self) -> list[str]: ...
+    @property
+    def classical(self) -> _F64: ...
+    @property
+    def nonsingular(self) -> _F64: ...
+    @property
+    def mean_longitude_drift_deg_day(self) -> float: ...
+    def __len__(self) -> int: ...
+
+def propagate(
+    r: ArrayLike,
+    v: ArrayLike,
+    epoch: str,
+    duration_s: float,
+    step_s: float = 600.0,
+    dynamics: Dynamics | None = None,
+    spacecraft: Spacecraft | None = None,
+) -> Trajectory: ...
