@@ -110,11 +110,33 @@ def errors() -> list[str]:
     return caught
 
 
+def drift() -> float:
+    r: F64 = np.array([42164.17e3, 0.0, 0.0])
+    v: F64 = np.array([0.0, 3074.66, 0.0])
+    dynamics = nsel.Dynamics(model="perturbed", gravity=(4, 4), sun=True, moon=True, srp=True)
+    spacecraft = nsel.Spacecraft(mass_kg=3000.0, srp_area_m2=30.0, cr=1.3)
+    traj: nsel.Trajectory = nsel.propagate(
+        r, v, "2027-01-01T00:00:00 UTC", 3600.0, step_s=600.0, dynamics=dynamics, spacecraft=spacecraft
+    )
+    t: F64 = traj.t
+    rs: F64 = traj.r + traj.v
+    lon: F64 = traj.longitude_deg + traj.latitude_deg
+    elements: F64 = traj.classical + traj.nonsingular
+    epochs: list[str] = traj.epochs
+    gravity: tuple[int, int] = dynamics.gravity
+    mass: float | None = spacecraft.mass_kg
+    two_body: nsel.Trajectory = nsel.propagate(r, v, "2027-01-01T00:00:00 UTC", 600.0)
+    assert len(traj) == 7 and len(epochs) == 7 and gravity == (4, 4) and mass == 3000.0
+    assert traj.model == "perturbed" and two_body.model == "two-body" and traj.mu > 0
+    return float(t[-1] + rs[0, 0] + lon[0] + elements[0, 0] + traj.mean_longitude_drift_deg_day)
+
+
 def main() -> None:
     assert conversions() > 0
     assert linear_maps() != 0
     assert planning()["strategy"] == "shooting"
     assert len(errors()) == 3
+    assert drift() != 0
     version: str = nsel.__version__
     assert version
 
