@@ -31,7 +31,7 @@ enum Command {
     Plan(PlanArgs),
     /// Reproduce Sec II.D (Table 1): accuracy of the linear map and of HCW over 5 orbits.
     Validate(ValidateArgs),
-    /// Free drift of the scenario's initial state (no burns) through its [dynamics] model, with
+    /// Free drift of the scenario's initial state (no burns) through its `[dynamics]` model, with
     /// the sub-satellite point and the elements at each sample. Needs the scenario's epoch.
     Propagate(PropagateArgs),
 }
