@@ -64,7 +64,8 @@ def test_perturbed_drift_at_30_east_accelerates_east_towards_75_east() -> None:
     gravity_only = nsel.Dynamics(sun=False, moon=False, srp=False)
     traj = nsel.propagate(r, v, EPOCH, 2.0 * DAY, step_s=1800.0, dynamics=gravity_only)
     assert traj.model == "perturbed"
-    assert abs(traj.longitude_deg[0] - 30.0) < 1e-6
+    # Turned about the EME2000 pole, not the pole of date (0.15 deg apart): close, not exact.
+    assert abs(traj.longitude_deg[0] - 30.0) < 1e-3
     _, acc = fit(traj)
     assert acc > 0.0 and abs(acc - 1.77e-3) < 0.3 * 1.77e-3, acc
 
@@ -76,8 +77,8 @@ def test_perturbed_samples_are_the_cli_s_own(tmp_path: Path) -> None:
     scenario.write_text(
         f"""epoch = "{EPOCH}"
 [initial]
-r_km = [{r[0] / 1e3!r}, {r[1] / 1e3!r}, {r[2] / 1e3!r}]
-v_km_s = [{v[0] / 1e3!r}, {v[1] / 1e3!r}, {v[2] / 1e3!r}]
+r_km = [{float(r[0]) / 1e3!r}, {float(r[1]) / 1e3!r}, {float(r[2]) / 1e3!r}]
+v_km_s = [{float(v[0]) / 1e3!r}, {float(v[1]) / 1e3!r}, {float(v[2]) / 1e3!r}]
 [change]
 da_km = 1.0
 [plan]
