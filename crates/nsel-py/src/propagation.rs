@@ -34,6 +34,9 @@ pub(crate) struct PyDynamics {
 impl PyDynamics {
     #[new]
     #[pyo3(signature = (model = "perturbed", gravity = (8, 8), sun = true, moon = true, srp = true, ut1_minus_utc_s = 0.0))]
+    #[pyo3(
+        text_signature = "(model='perturbed', gravity=(8, 8), sun=True, moon=True, srp=True, ut1_minus_utc_s=0.0)"
+    )]
     fn new(
         model: &str,
         gravity: (i64, i64),
