@@ -110,7 +110,7 @@ impl PyDynamics {
         let d = &self.inner;
         let b = |x: bool| if x { "True" } else { "False" };
         format!(
-            "Dynamics(model={:?}, gravity=({}, {}), sun={}, moon={}, srp={}, ut1_minus_utc_s={})",
+            "Dynamics(model={:?}, gravity=({}, {}), sun={}, moon={}, srp={}, ut1_minus_utc_s={:?})",
             d.model.as_str(),
             d.gravity.0,
             d.gravity.1,
@@ -190,7 +190,7 @@ impl PySpacecraft {
 
     fn __repr__(&self) -> String {
         let s = &self.inner;
-        let o = |x: Option<f64>| x.map_or_else(|| "None".to_string(), |v| v.to_string());
+        let o = |x: Option<f64>| x.map_or_else(|| "None".to_string(), |v| format!("{v:?}"));
         format!(
             "Spacecraft(mass_kg={}, srp_area_m2={}, cr={})",
             o(s.mass_kg),

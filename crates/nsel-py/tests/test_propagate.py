@@ -119,7 +119,8 @@ gravity = [4, 4]
 def test_perturbed_defaults_and_dynamics_keys() -> None:
     d = nsel.Dynamics()
     assert (d.model, d.gravity, d.sun, d.moon, d.srp, d.ut1_minus_utc_s) == ("perturbed", (8, 8), True, True, True, 0.0)
-    assert nsel.Dynamics() == nsel.Dynamics() and "gravity=(8, 8)" in repr(d)
+    assert nsel.Dynamics() == nsel.Dynamics() and "gravity=(8, 8)" in repr(d) and "utc_s=0.0)" in repr(d)
+    assert repr(nsel.Spacecraft(mass_kg=3.0)) == "Spacecraft(mass_kg=3.0, srp_area_m2=None, cr=None)"
     for kwargs in ({"model": "n-body"}, {"gravity": (13, 13)}, {"gravity": (4, 5)}, {"ut1_minus_utc_s": 1.0}):
         with pytest.raises(nsel.InvalidInputError):
             nsel.Dynamics(**kwargs)  # type: ignore[arg-type]
