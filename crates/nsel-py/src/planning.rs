@@ -19,9 +19,7 @@ use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
 use pyo3::types::PyBytes;
 
-use crate::arrays::{
-    StateArrays, int_out, matrix, matrix_out, vec_out, vector, vector_of,
-};
+use crate::arrays::{StateArrays, int_out, matrix, matrix_out, vec_out, vector, vector_of};
 use crate::elements::classical;
 use crate::errors::{CoreError, CoreResultExt, invalid_input, scenario_error};
 
