@@ -37,6 +37,34 @@ impl Reporter<'_> {
     }
 
     /// The item's error.
+    /// The message header (CCSDS 502.0-B-3 Tables 3-1 and 5-1) from its items: the version (1.0,
+    /// 2.0 and 3.0 are read), CREATION_DATE (UTC), ORIGINATOR and the optional MESSAGE_ID.
+    pub fn header(
+        &self,
+        version: &Item,
+        creation_date: &Item,
+        originator: &Item,
+        message_id: Option<&Item>,
+        comments: Vec<String>,
+    ) -> Result<crate::opm::Header, Error> {
+        if !["1.0", "2.0", "3.0"].contains(&version.value.as_str()) {
+            return Err(self.at(
+                version,
+                Problem::BadValue {
+                    text: version.value.clone(),
+                    reason: "versions 1.0, 2.0 and 3.0 are read".to_string(),
+                },
+            ));
+        }
+        Ok(crate::opm::Header {
+            version: version.value.clone(),
+            creation_date: self.epoch(creation_date, TimeSystem::Utc)?,
+            originator: self.text(originator)?,
+            message_id: message_id.map(|i| i.value.clone()),
+            comments,
+        })
+    }
+
     pub fn at(&self, item: &Item, problem: Problem) -> Error {
         self.error(item.line, &item.key, problem)
     }

@@ -4,7 +4,7 @@
 
 use crate::error::{Problem, Result};
 use crate::items::{Item, Reporter};
-use crate::opm::{Header, Maneuver, ManeuverFrame, Metadata, Opm, Spacecraft};
+use crate::opm::{Maneuver, ManeuverFrame, Metadata, Opm, Spacecraft};
 use crate::time::TimeSystem;
 use std::collections::HashMap;
 
@@ -176,23 +176,13 @@ impl Singles<'_> {
         user_defined: Vec<(String, String)>,
     ) -> Result<Opm> {
         let rep = self.rep;
-        let version = self.required("CCSDS_OPM_VERS", &HEADER)?;
-        if !["1.0", "2.0", "3.0"].contains(&version.value.as_str()) {
-            return Err(rep.at(
-                version,
-                Problem::BadValue {
-                    text: version.value.clone(),
-                    reason: "versions 1.0, 2.0 and 3.0 are read".to_string(),
-                },
-            ));
-        }
-        let header = Header {
-            version: version.value.clone(),
-            creation_date: rep.epoch(self.required("CREATION_DATE", &HEADER)?, TimeSystem::Utc)?,
-            originator: rep.text(self.required("ORIGINATOR", &HEADER)?)?,
-            message_id: self.map.get("MESSAGE_ID").map(|i| i.value.clone()),
-            comments: header_comments,
-        };
+        let header = rep.header(
+            self.required("CCSDS_OPM_VERS", &HEADER)?,
+            self.required("CREATION_DATE", &HEADER)?,
+            self.required("ORIGINATOR", &HEADER)?,
+            self.map.get("MESSAGE_ID").copied(),
+            header_comments,
+        )?;
         let time_system = rep.time_system(self.required("TIME_SYSTEM", &METADATA)?)?;
         let center = self.required("CENTER_NAME", &METADATA)?;
         if !center.value.eq_ignore_ascii_case("EARTH") {

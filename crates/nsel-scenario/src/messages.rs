@@ -249,16 +249,27 @@ pub fn plan_oem(
         });
         first = last;
     }
+    let comment = format!(
+        "nsel plan: executed two-body trajectory, {} segments split at burns of at least {} m/s; the last coasts one orbit past the plan's end",
+        segments.len(),
+        Num(scenario.min_burn_m_s)
+    );
+    scenario_oem(scenario, creation_date, comment, segments)
+}
+
+/// The OEM of the scenario's spacecraft: its names, one header comment, nsel's interpolation.
+fn scenario_oem(
+    scenario: &Scenario,
+    creation_date: Epoch,
+    comment: String,
+    segments: Vec<OemSegmentOut>,
+) -> Result<String, ScenarioError> {
     let (object_name, object_id) = names(scenario);
     Ok(write_oem(&OemOut {
         object_name,
         object_id,
         creation_date,
-        comments: vec![format!(
-            "nsel plan: executed two-body trajectory, {} segments split at burns of at least {} m/s; the last coasts one orbit past the plan's end",
-            segments.len(),
-            Num(scenario.min_burn_m_s)
-        )],
+        comments: vec![comment],
         interpolation: OEM_INTERPOLATION,
         segments,
     })?)
@@ -286,19 +297,13 @@ pub fn trajectory_oem(
             a_m_s2: None,
         })
         .collect();
-    let (object_name, object_id) = names(scenario);
-    Ok(write_oem(&OemOut {
-        object_name,
-        object_id,
-        creation_date,
-        comments: vec![format!(
-            "nsel propagate: free drift, {} model, no burns",
-            trajectory.model.as_str()
-        )],
-        interpolation: OEM_INTERPOLATION,
-        segments: vec![OemSegmentOut {
-            comments: Vec::new(),
-            states,
-        }],
-    })?)
+    let comment = format!(
+        "nsel propagate: free drift, {} model, no burns",
+        trajectory.model.as_str()
+    );
+    let segment = OemSegmentOut {
+        comments: Vec::new(),
+        states,
+    };
+    scenario_oem(scenario, creation_date, comment, vec![segment])
 }

@@ -5,7 +5,6 @@ use super::{Line, lex};
 use crate::error::{Problem, Result};
 use crate::items::{Item, Reporter, overflow, parse_number};
 use crate::oem::{Interpolation, InterpolationMethod, Oem, OemMetadata, OemSegment, OemState};
-use crate::opm::Header;
 use crate::time::{Epoch, TimeSystem};
 use std::collections::HashMap;
 
@@ -99,23 +98,13 @@ pub(crate) fn parse(text: &str, rep: Reporter<'_>) -> Result<Oem> {
         first = false;
         header.insert(item, &HEADER)?;
     }
-    let version = header.required("CCSDS_OEM_VERS")?;
-    if !["1.0", "2.0", "3.0"].contains(&version.value.as_str()) {
-        return Err(rep.at(
-            version,
-            Problem::BadValue {
-                text: version.value.clone(),
-                reason: "versions 1.0, 2.0 and 3.0 are read".to_string(),
-            },
-        ));
-    }
-    let header = Header {
-        version: version.value.clone(),
-        creation_date: rep.epoch(header.required("CREATION_DATE")?, TimeSystem::Utc)?,
-        originator: rep.text(header.required("ORIGINATOR")?)?,
-        message_id: header.map.get("MESSAGE_ID").map(|i| i.value.clone()),
-        comments: header_comments,
-    };
+    let header = rep.header(
+        header.required("CCSDS_OEM_VERS")?,
+        header.required("CREATION_DATE")?,
+        header.required("ORIGINATOR")?,
+        header.map.get("MESSAGE_ID").copied(),
+        header_comments,
+    )?;
     let mut segments = Vec::new();
     while let Some(line) = rest.next() {
         match line {
