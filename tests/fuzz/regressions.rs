@@ -110,3 +110,34 @@ fn one_burn_solves_with_a_valid_certificate() {
     let de = Vector5::new(377.6401225477457, 0.0, 0.0, 0.0, 0.0);
     assert_both_certified(&b, &de);
 }
+
+/// `solve_impulses_arbitrary` (release run after the fixes above): two opposite burns of an
+/// ill-conditioned B and a change of 1e35. Clarabel's bound p . de' came out 2.6e-10 above the
+/// cost of its (round-off infeasible) burns; the bound is now that of the change the burns make,
+/// `p . B'v`, which Cauchy-Schwarz keeps at or below their cost.
+#[test]
+fn ill_conditioned_huge_change_keeps_bound_below_cost() {
+    #[rustfmt::skip]
+    let b = DMatrix::from_column_slice(5, 6, &[
+        1068.1746647777545, 0.00023382578720037832, -5.239573545390002e-5, 0.0, 0.0,
+        12155.865945152023, -8.424445410240576e-5, -0.0004722557545888883, 0.0, 0.0,
+        0.0, -1.7189547609011969e-6, -1.3730732791370031e-6, -2.5709103676961785e-5, -9.506420954485174e-5,
+        -1068.1746647777545, -0.00023382578720037832, 5.2395735453899985e-5, -4.132086248137057e-14, 0.0,
+        10441.111588490523, 0.00012871294514378863, 0.0004622912450258702, 0.0, 0.0,
+        0.0, 2.001260446476718e-6, 1.598574497801408e-6, 2.993133587535414e-5, 0.00011067670119366315,
+    ]);
+    let de = Vector5::new(
+        -8.085446497425437e34,
+        8.96071317140013e35,
+        -698461.4422544837,
+        2.220446049250313e-16,
+        0.0,
+    );
+    for solver in [SolverKind::Structured, SolverKind::Clarabel] {
+        if let Ok(sol) = solve_impulses(&b, de.as_slice(), solver) {
+            if let Err(e) = check_solution(&b, &de, &Vector5::zeros(), &sol) {
+                panic!("{solver}: {e}");
+            }
+        }
+    }
+}

@@ -509,7 +509,11 @@ impl<const M: usize> ImpulseProblem<M> {
         // The cost from the scaled burns: sigma * sum ||v_j|| cannot overflow where dv does not.
         let cost = sigma * cost_scaled;
         let dual = p_feasible.component_mul(&self.row_scale);
-        let lower_bound = sigma * p_feasible.dot(&self.de);
+        // The bound of the change the burns make, B'v: by Cauchy-Schwarz it is at most their cost
+        // for any dual-feasible p, whatever round-off is left in B'v - de' (reported as
+        // `constraint_residual`); p . de' would be the bound of a change the plan misses by that
+        // residual, and on ill-conditioned B can exceed the cost.
+        let lower_bound = sigma * p_feasible.dot(&bv);
         let totals = [cost, lower_bound];
         require_finite_result("the impulse solution", dv.iter().flatten().chain(&totals))?;
         Ok(ImpulseSolution {
