@@ -205,6 +205,15 @@ pub enum Error {
         /// The last revolution completed (from 0).
         revolution: usize,
     },
+    /// The execution model (a [`crate::plan::Dynamics`] implementation) failed to coast, e.g.
+    /// an integration failure or a burn longitude not reached within its coast limit.
+    #[error("the {model} dynamics failed: {message}")]
+    Dynamics {
+        /// The model's name (e.g. "perturbed").
+        model: &'static str,
+        /// The model's own description of the failure.
+        message: alloc::string::String,
+    },
     /// A name (of a strategy, a solver ...) that is not one of the known ones.
     #[error("unknown {what}: expected {expected}")]
     UnknownName {

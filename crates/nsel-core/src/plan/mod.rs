@@ -25,8 +25,9 @@ pub mod clarabel_backend;
 
 pub use control::{burn_count, burn_longitudes, control_matrix};
 pub use flight::{
-    Burn, EARTH_RADIUS, ElementErrors, HistorySample, MAX_BURNS, Plan, PlanConfig,
-    RevolutionReport, ShootingOptions, Strategy, TargetTolerance, plan, plan_observed,
+    Burn, Dynamics, EARTH_RADIUS, ElementErrors, HistorySample, MAX_BURNS, Plan, PlanConfig,
+    RevolutionReport, ShootingOptions, Strategy, TargetTolerance, TwoBody, plan, plan_observed,
+    plan_with,
 };
 pub use problem::{ConeSpec, ConicProgram, ImpulseProblem, ImpulseSolution};
 pub use rows::{ELEMENT_NAMES, MAX_ROWS, RowSet};

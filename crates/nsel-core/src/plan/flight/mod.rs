@@ -2,8 +2,11 @@
 //!
 //! At the start of each revolution the current state is converted to nonsingular elements, the
 //! remaining error over (a, xi, eta, zeta, psi) is formed, B is built at those elements (Eq 90) and
-//! the SOCP of Eq (92) is solved. The plan is then flown on the exact two-body trajectory
-//! (the `two_body` module). The next revolution starts from the state reached.
+//! the SOCP of Eq (92) is solved. The plan is then flown through the execution model, a
+//! [`Dynamics`]: exact two-body motion ([`TwoBody`], what [`plan`] uses) or any other, such as
+//! nsel-sim's perturbed GEO environment ([`plan_with`]). The next revolution starts from the state
+//! reached, so both strategies see the flown (for a perturbed model, perturbed) state at each
+//! orbit. The loop never branches on the model.
 //!
 //! Two strategies share that loop:
 //! * [`Strategy::Feedback`], the paper's: each orbit commands `de = target - current` once. The
@@ -19,6 +22,7 @@
 //! revolutions; the element history is computed on request ([`Plan::history`]).
 
 mod config;
+mod dynamics;
 mod report;
 mod two_body;
 
@@ -29,6 +33,7 @@ pub use config::{
     EARTH_RADIUS, MAX_BURNS, MAX_SHOOTING_ITERATIONS, PlanConfig, ShootingOptions, Strategy,
     TargetTolerance,
 };
+pub use dynamics::{Dynamics, TwoBody};
 pub use report::{Burn, ElementErrors, HistorySample, MAX_HISTORY_SAMPLES, Plan, RevolutionReport};
 use two_body::{Waypoint, fly, require_perigee};
 
@@ -66,6 +71,28 @@ pub fn plan_observed(
     config: &PlanConfig,
     observer: &mut dyn FnMut(&RevolutionReport) -> ControlFlow<()>,
 ) -> Result<Plan> {
+    plan_with(
+        initial,
+        target,
+        config,
+        &TwoBody { mu: config.mu },
+        observer,
+    )
+}
+
+/// As [`plan_observed`], flying the burns through `dynamics` instead of exact two-body motion.
+/// The planner itself stays two-body and linear (with `config.mu`); only the execution changes.
+/// For a model other than [`TwoBody`], [`Plan::history`] is not the flown trajectory (see there).
+///
+/// # Errors
+/// As [`plan_observed`], and the errors of `dynamics` ([`Error::Dynamics`]).
+pub fn plan_with(
+    initial: &CartesianState,
+    target: &TargetElements,
+    config: &PlanConfig,
+    dynamics: &dyn Dynamics,
+    observer: &mut dyn FnMut(&RevolutionReport) -> ControlFlow<()>,
+) -> Result<Plan> {
     config.validate()?;
     let mu = config.mu;
     let start = initial.to_nonsingular(mu)?;
@@ -81,7 +108,7 @@ pub fn plan_observed(
     let mut leg = Vec::with_capacity(per_orbit);
     let mut revolutions = Vec::with_capacity(config.revolutions);
     for revolution in 0..config.revolutions {
-        let report = correction_orbit(&mut here, &mut leg, revolution, target, config)?;
+        let report = correction_orbit(&mut here, &mut leg, revolution, target, config, dynamics)?;
         burns.append(&mut leg);
         if observer(&report).is_break() {
             return Err(Error::Interrupted { revolution });
@@ -132,6 +159,7 @@ fn correction_orbit(
     revolution: usize,
     target: &TargetElements,
     config: &PlanConfig,
+    dynamics: &dyn Dynamics,
 ) -> Result<RevolutionReport> {
     let mu = config.mu;
     let start = unwrapped_elements(here, mu)?;
@@ -152,6 +180,7 @@ fn correction_orbit(
             revolution,
             &longitudes,
             &solution.dv,
+            dynamics,
             mu,
             config.min_radius,
             leg,

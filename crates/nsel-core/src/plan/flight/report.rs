@@ -210,6 +210,12 @@ impl Plan {
     /// coast in between at most `step` (rad) apart in mean longitude. Computed on request by exact
     /// propagation of the coasts, so planning itself never samples.
     ///
+    /// The coasts are resampled with two-body motion (this plan's `mu`): exact for a plan flown
+    /// with [`crate::plan::TwoBody`], but only an osculating approximation of the flown coasts for
+    /// any other [`crate::plan::Dynamics`] (the samples after each burn are the flown states; the
+    /// ones between are Kepler arcs from the previous burn, and the last sample before a burn
+    /// does not join the flown state there).
+    ///
     /// # Errors
     /// [`Error::OutOfDomain`] for a step that is not positive or that asks for more than
     /// [`MAX_HISTORY_SAMPLES`] samples.

@@ -1,11 +1,11 @@
-//! Execution of a planned orbit on the exact two-body trajectory: coast to each burn's true
-//! longitude (Eq 95) of the orbit actually being flown, rotate dv from the local frame to inertial,
-//! add it, go on.
+//! Execution of a planned orbit through a [`Dynamics`]: coast to each burn's true longitude
+//! (Eq 95) of the orbit actually being flown, rotate dv from the local frame to inertial, add it,
+//! go on. The loop is the same whatever the model.
 
 use alloc::vec::Vec;
 
 use crate::frames::{FrameVector, Hill, HillFrame};
-use crate::kepler::propagate_to_true_longitude;
+use crate::plan::flight::dynamics::Dynamics;
 use crate::plan::flight::report::Burn;
 use crate::{CartesianState, Error, NonsingularElements, Result};
 
@@ -18,36 +18,38 @@ pub(crate) struct Waypoint {
     pub longitude: f64,
 }
 
-/// Flies burns `dv` (local frame) at true longitudes `longitudes` from `start`, appending the burns
+/// Flies burns `dv` (local frame) at true longitudes `longitudes` from `start` through `dynamics`,
+/// appending the burns
 /// to `burns` (which the caller clears between tries), and returns where the orbit ends.
 ///
 /// # Errors
 /// [`Error::Escaped`] when a burn leaves the elliptic regime; [`Error::SubSurface`] when an orbit
-/// after a burn has its perigee below `min_radius`.
+/// after a burn has its perigee below `min_radius`; the errors of `dynamics`.
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn fly(
     start: &Waypoint,
     revolution: usize,
     longitudes: &[f64],
     dv: &[[f64; 3]],
+    dynamics: &dyn Dynamics,
     mu: f64,
     min_radius: f64,
     burns: &mut Vec<Burn>,
 ) -> Result<Waypoint> {
     let mut here = *start;
-    let mut current = start.state.to_nonsingular(mu)?;
     for (j, (&longitude, dv)) in longitudes.iter().zip(dv).enumerate() {
-        let (dt, at) = propagate_to_true_longitude(&current, longitude, mu)?;
-        let before = CartesianState::from_nonsingular(&at, mu)?;
+        let (t, before) =
+            dynamics.coast_to_true_longitude(&here.state, here.t, here.longitude, longitude)?;
         let dv_local = FrameVector::<Hill>::new(dv[0], dv[1], dv[2]);
         let dv_inertial = HillFrame::of(&before)?.to_inertial(dv_local);
         let after = before.with_impulse(dv_inertial);
-        current = after
+        let current = after
             .to_nonsingular(mu)
             .map_err(|_| Error::Escaped { revolution })?;
         require_perigee(&current, min_radius, "flown orbit", Some(revolution))?;
         here = Waypoint {
             state: after,
-            t: here.t + dt,
+            t,
             longitude,
         };
         burns.push(Burn {

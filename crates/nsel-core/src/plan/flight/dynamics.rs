@@ -1,0 +1,63 @@
+//! The execution seam: how a coast between burns is flown. The flight loop calls a
+//! [`Dynamics`] and never asks which one it is; [`TwoBody`] (exact Kepler motion, no_std) is the
+//! planner's own model, and nsel-sim implements the perturbed one.
+
+use crate::kepler::propagate_to_true_longitude;
+use crate::{CartesianState, Result};
+
+/// An execution model: coasts an inertial state to a true longitude.
+///
+/// Time `t` is in seconds since the start of the plan (t = 0); an implementation that needs an
+/// absolute time (the Sun, the Moon, the Earth's rotation) holds the epoch of t = 0 itself.
+pub trait Dynamics: Send + Sync {
+    /// A short name for reports ("two-body", "perturbed").
+    fn name(&self) -> &'static str;
+
+    /// Coasts `state`, at time `t` (s since the plan's start), until its osculating true
+    /// longitude (lambda = f + argp + raan) reaches `lambda_target` (rad, unwrapped), and returns
+    /// the time (s since the plan's start) and the state there. `lambda_start` is the unwrapped
+    /// longitude the flight assigns to `state` (equal to its osculating longitude modulo 2 pi,
+    /// up to the change an out-of-plane burn makes); it fixes the branch for models that count
+    /// the wraps along the way.
+    ///
+    /// Units: m, m/s, s, rad.
+    ///
+    /// # Errors
+    /// A state that is not a bound orbit; [`crate::Error::Dynamics`] for a failure of the model
+    /// (an integration failure, the longitude not reached within its coast limit).
+    fn coast_to_true_longitude(
+        &self,
+        state: &CartesianState,
+        t: f64,
+        lambda_start: f64,
+        lambda_target: f64,
+    ) -> Result<(f64, CartesianState)>;
+}
+
+/// Exact two-body (Kepler) motion with gravitational parameter `mu` (m^3/s^2): the model the
+/// planner linearises, and the default execution.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TwoBody {
+    /// Gravitational parameter, m^3/s^2.
+    pub mu: f64,
+}
+
+impl Dynamics for TwoBody {
+    fn name(&self) -> &'static str {
+        "two-body"
+    }
+
+    /// Exact: the state's elements with the longitude moved to `lambda_target` (Eq 95), after the
+    /// time of flight of Kepler's equation. `lambda_start` is not needed.
+    fn coast_to_true_longitude(
+        &self,
+        state: &CartesianState,
+        t: f64,
+        _lambda_start: f64,
+        lambda_target: f64,
+    ) -> Result<(f64, CartesianState)> {
+        let current = state.to_nonsingular(self.mu)?;
+        let (dt, at) = propagate_to_true_longitude(&current, lambda_target, self.mu)?;
+        Ok((t + dt, CartesianState::from_nonsingular(&at, self.mu)?))
+    }
+}
