@@ -14,9 +14,11 @@ use crate::integrator::{DenseStep, Ode, Settings};
 use crate::{Error, Result};
 
 mod driver;
+mod flight;
 mod handlers;
 
 use driver::{Never, Terminal};
+pub use flight::PerturbedFlight;
 pub use handlers::{NoHandler, Sample, Sampler, StepHandler, StepInterpolator};
 
 /// The state vector of the integration: (r, v) in EME2000, m and m/s.

@@ -1,0 +1,85 @@
+//! The core's execution seam ([`nsel_core::plan::Dynamics`]) for the perturbed propagator, so the
+//! planner's feedback and shooting loops fly through the real environment unchanged.
+
+use nsel_core::CartesianState;
+use nsel_core::plan::Dynamics;
+
+use super::{NoHandler, Perturbed, wrap_pi};
+use crate::Error;
+
+/// A [`Perturbed`] propagator with the epoch of the plan's start, flying a plan through the
+/// perturbed environment: plan time t (s since the start) is `t0_tt_j2000_s + t` in TT seconds
+/// since J2000.
+#[derive(Debug)]
+pub struct PerturbedFlight {
+    /// The propagator.
+    pub propagator: Perturbed,
+    /// The plan's start (t = 0), TT seconds since J2000.0.
+    pub t0_tt_j2000_s: f64,
+}
+
+impl PerturbedFlight {
+    /// The flight of plans that start at `t0_tt_j2000_s` (TT s since J2000) through `propagator`.
+    pub fn new(propagator: Perturbed, t0_tt_j2000_s: f64) -> Self {
+        Self {
+            propagator,
+            t0_tt_j2000_s,
+        }
+    }
+
+    /// The GM of the propagator's central term, m^3/s^2 (the planner should use the same one).
+    pub fn mu(&self) -> f64 {
+        self.propagator.mu
+    }
+}
+
+/// A sim error as a core error: element conversions stay what they were, the rest become
+/// [`nsel_core::Error::Dynamics`] with their message (and its sources).
+fn to_core(error: Error) -> nsel_core::Error {
+    if let Error::Core { source } = error {
+        return source;
+    }
+    let mut message = error.to_string();
+    let mut cause = std::error::Error::source(&error);
+    while let Some(c) = cause {
+        message.push_str(": ");
+        message.push_str(&c.to_string());
+        cause = c.source();
+    }
+    nsel_core::Error::Dynamics {
+        model: "perturbed",
+        message,
+    }
+}
+
+impl Dynamics for PerturbedFlight {
+    fn name(&self) -> &'static str {
+        "perturbed"
+    }
+
+    /// The perturbed coast ([`Perturbed::coast_to_true_longitude`]), from `t0_tt_j2000_s + t`.
+    /// The start longitude is taken as the state's osculating longitude on the branch of
+    /// `lambda_start` (an out-of-plane burn moves it slightly off the planned longitude); a target
+    /// behind that start by round-off is a coast of zero length.
+    fn coast_to_true_longitude(
+        &self,
+        state: &CartesianState,
+        t: f64,
+        lambda_start: f64,
+        lambda_target: f64,
+    ) -> nsel_core::Result<(f64, CartesianState)> {
+        let osculating = state.to_nonsingular(self.propagator.mu)?.lambda;
+        let start = lambda_start + wrap_pi(osculating - lambda_start);
+        let (t_end, s) = self
+            .propagator
+            .coast_to_true_longitude(
+                state,
+                self.t0_tt_j2000_s + t,
+                start,
+                lambda_target.max(start),
+                &mut NoHandler,
+            )
+            .map_err(to_core)?;
+        Ok((t_end - self.t0_tt_j2000_s, s))
+    }
+}
