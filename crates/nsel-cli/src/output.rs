@@ -18,9 +18,10 @@ pub fn plan_table(scenario: &Scenario, plan: &Plan) -> Result<String> {
     let name = scenario.name.as_deref().unwrap_or("scenario");
     let _ = writeln!(
         s,
-        "{name}: {} strategy, {} solver, {n} burns per orbit ({:.4} deg apart), {} correction orbit(s)\n",
+        "{name}: {} strategy, {} solver, {} dynamics, {n} burns per orbit ({:.4} deg apart), {} correction orbit(s)\n",
         config.strategy,
         config.solver.kind,
+        scenario.dynamics.model.as_str(),
         config.burn_spacing.to_degrees(),
         plan.revolutions.len()
     );

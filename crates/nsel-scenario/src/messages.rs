@@ -163,6 +163,8 @@ struct Arc {
 /// end. States are exact two-body propagations of the executed burns.
 ///
 /// # Errors
+/// [`ScenarioError::Value`] for a plan flown through the perturbed model, whose coasts two-body
+/// resampling would misrepresent (until the OEM samples the flown trajectory);
 /// [`ScenarioError::Needs`] without an epoch; [`ScenarioError::Value`] for a step outside
 /// 1 ms to 1e7 s or more than [`MAX_OEM_STATES`] states; [`ScenarioError::Message`] if the writer
 /// refuses a value.
@@ -172,6 +174,16 @@ pub fn plan_oem(
     step_s: f64,
     creation_date: Epoch,
 ) -> Result<String, ScenarioError> {
+    if scenario.dynamics.model != crate::Model::TwoBody {
+        return Err(ScenarioError::Value {
+            path: "[dynamics]".into(),
+            key: "dynamics.model".into(),
+            problem: format!(
+                "an OEM of a plan flown through the {} model is not written yet: it would resample the coasts with two-body motion, which is not the flown trajectory (write the OPM, or fly the plan two-body)",
+                scenario.dynamics.model.as_str()
+            ),
+        });
+    }
     let start = epoch(scenario, "an OEM")?;
     let step_error = |problem: String| ScenarioError::Value {
         path: "--step-s".into(),

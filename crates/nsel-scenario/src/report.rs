@@ -20,6 +20,8 @@ pub struct PlanReport {
     pub epoch_utc: Option<String>,
     /// "feedback" or "shooting".
     pub strategy: &'static str,
+    /// The model the plan was flown through: "two-body" or "perturbed".
+    pub dynamics: &'static str,
     /// "structured" or "clarabel".
     pub solver: &'static str,
     /// Gravitational parameter, km^3/s^2.
@@ -46,7 +48,9 @@ pub struct PlanReport {
     pub final_error_nonsingular: NonsingularErrorJson,
     /// The state after the last burn.
     pub final_state: StateJson,
-    /// Osculating classical elements along the trajectory.
+    /// Osculating classical elements along the trajectory. The coasts are resampled with
+    /// two-body motion ([`Plan::history`]): for a perturbed flight only the samples at the burns
+    /// are flown states.
     pub history: Vec<HistoryJson>,
 }
 
@@ -187,6 +191,7 @@ pub fn plan_report(scenario: &Scenario, plan: &Plan) -> nsel_core::Result<PlanRe
         name: scenario.name.clone(),
         epoch_utc: utc(0.0)?,
         strategy: config.strategy.as_str(),
+        dynamics: scenario.dynamics.model.as_str(),
         solver: config.solver.kind.as_str(),
         mu_km3_s2: config.mu * 1e-9,
         burn_spacing_deg: config.burn_spacing * RAD_TO_DEG,

@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 use nsel_ccsds::Epoch;
 use nsel_core::plan::examples::paper_example;
 use nsel_core::plan::{
-    Plan, PlanConfig, RevolutionReport, SolverKind, Strategy, TargetElements, plan, plan_observed,
+    Plan, PlanConfig, RevolutionReport, SolverKind, Strategy, TargetElements, TwoBody, plan_with,
 };
 use nsel_core::{CartesianState, ClassicalElements, MU_EARTH, Num};
 
@@ -36,8 +36,8 @@ pub struct Scenario {
     pub epoch: Option<Epoch>,
     /// The spacecraft: names, mass, thrusters, solar-pressure properties.
     pub spacecraft: Spacecraft,
-    /// The `[dynamics]` table (default two-body): the model of `nsel propagate`. Planning is
-    /// two-body whatever it says, for now.
+    /// The `[dynamics]` table (default two-body): the model that `nsel propagate` drifts through
+    /// and that plans are flown through (the planner itself stays two-body and linear).
     pub dynamics: Dynamics,
     /// Burns below this magnitude are left out of written OPMs, m/s (default 1e-6).
     pub min_burn_m_s: f64,
@@ -149,12 +149,16 @@ impl Scenario {
         }
     }
 
-    /// Plans and executes the scenario.
+    /// Plans the scenario and flies it through its `[dynamics]` model: two-body (exact Kepler
+    /// motion with the scenario's mu, as [`nsel_core::plan::plan`]) or perturbed (nsel-sim's
+    /// GEO environment from the scenario's epoch, with GM = [`MU_EARTH`]).
     ///
     /// # Errors
-    /// As [`nsel_core::plan::plan`].
+    /// As [`nsel_core::plan::plan_with`]; [`nsel_core::Error::Dynamics`] if the perturbed model
+    /// cannot be built (no epoch, SRP without the spacecraft's data, a mu other than
+    /// [`MU_EARTH`]) or fails in flight.
     pub fn plan(&self) -> nsel_core::Result<Plan> {
-        plan(&self.initial_state()?, &self.target, &self.config)
+        self.plan_observed(&mut |_| ControlFlow::Continue(()))
     }
 
     /// As [`Scenario::plan`], with an observer called after each correction orbit (see
@@ -166,7 +170,20 @@ impl Scenario {
         &self,
         observer: &mut dyn FnMut(&RevolutionReport) -> ControlFlow<()>,
     ) -> nsel_core::Result<Plan> {
-        plan_observed(&self.initial_state()?, &self.target, &self.config, observer)
+        let initial = self.initial_state()?;
+        match self.dynamics.model {
+            Model::TwoBody => plan_with(
+                &initial,
+                &self.target,
+                &self.config,
+                &TwoBody { mu: self.config.mu },
+                observer,
+            ),
+            Model::Perturbed => {
+                let flight = crate::propagate::perturbed_flight(self)?;
+                plan_with(&initial, &self.target, &self.config, &flight, observer)
+            }
+        }
     }
 }
 

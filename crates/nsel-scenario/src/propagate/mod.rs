@@ -14,7 +14,7 @@ use nsel_ccsds::Epoch;
 use nsel_core::kepler;
 use nsel_core::{CartesianState, ClassicalElements, MU_EARTH, NonsingularElements, Num};
 use nsel_sim::earth::EarthOrientation;
-use nsel_sim::propagator::Perturbed;
+use nsel_sim::propagator::{Perturbed, PerturbedFlight};
 
 mod json;
 
@@ -188,6 +188,42 @@ pub fn propagate_state(
         mu,
         samples,
     })
+}
+
+/// The scenario's perturbed model as the core's execution seam, starting at the scenario's epoch
+/// (t = 0 is `epoch`, converted to TT seconds since J2000; TAI - UTC from the leap-second table
+/// at the epoch, UT1 - UTC from `[dynamics]`).
+///
+/// # Errors
+/// [`nsel_core::Error::Dynamics`] without an epoch, for SRP without the spacecraft's mass, area
+/// or Cr, for a scenario mu other than [`MU_EARTH`] (the propagator's GM, which the planner's
+/// element conversions must share), or if the propagator cannot be built.
+pub fn perturbed_flight(scenario: &Scenario) -> nsel_core::Result<PerturbedFlight> {
+    let fail = |message: String| nsel_core::Error::Dynamics {
+        model: "perturbed",
+        message,
+    };
+    let epoch = scenario.epoch.ok_or_else(|| {
+        fail("the perturbed model needs the scenario's epoch (add `epoch = \"2027-01-01T00:00:00 UTC\"`)".into())
+    })?;
+    if scenario.config.mu != MU_EARTH {
+        return Err(fail(format!(
+            "the perturbed model flies with GM = {} m^3/s^2; the scenario's mu is {} m^3/s^2 (remove `[plan] mu`, or fly two-body)",
+            Num(MU_EARTH),
+            Num(scenario.config.mu)
+        )));
+    }
+    let dynamics = &scenario.dynamics;
+    let selection = dynamics.force_selection(&scenario.spacecraft).map_err(|key| {
+        fail(format!(
+            "solar radiation pressure needs `{key}`: give the spacecraft's mass_kg, srp_area_m2 and cr, or set `srp = false` in [dynamics]"
+        ))
+    })?;
+    let sim = |e: nsel_sim::Error| fail(e.to_string());
+    let eo =
+        EarthOrientation::new(dynamics.ut1_minus_utc_s, epoch.tai_minus_utc_s()).map_err(sim)?;
+    let p = Perturbed::from_selection(&selection, eo).map_err(sim)?;
+    Ok(PerturbedFlight::new(p, epoch.seconds_since(j2000_tt())))
 }
 
 /// J2000.0, 2000-01-01T12:00:00 TT.
