@@ -1,4 +1,4 @@
-//! The `[dynamics]` table: which model free drift (and, later, plan execution) flies through.
+//! The `[dynamics]` table: which model free drift and plan execution fly through.
 //!
 //! "two-body" is Kepler motion with the scenario's GM (today's behaviour). "perturbed" is the GEO
 //! environment of nsel-sim (`crates/nsel-sim/README.md`): an EIGEN-6S geopotential of the chosen
