@@ -7,7 +7,7 @@ use nsel_ccsds::{Opm, TimeSystem};
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 
-use crate::arrays::{StateArrays, matrix_out, vec_out};
+use crate::arrays::{matrix_out, vec_out};
 use crate::errors::invalid_input;
 
 /// An OPM as read by `read_opm`: the state in EME2000 (GCRF and ICRF rotated by the IERS frame
@@ -49,11 +49,16 @@ impl PyOpm {
         self.opm.metadata.object_id.clone()
     }
 
-    /// The state (r [m], v [m/s]) in EME2000, each (3,).
+    /// Position in EME2000 [m], (3,).
     #[getter]
-    fn state<'py>(&self, py: Python<'py>) -> StateArrays<'py> {
-        let (r, v) = self.opm.state_eme2000();
-        (vec_out(py, r.to_vec()), vec_out(py, v.to_vec()))
+    fn r<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        vec_out(py, self.opm.state_eme2000().0.to_vec())
+    }
+
+    /// Velocity in EME2000 [m/s], (3,).
+    #[getter]
+    fn v<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        vec_out(py, self.opm.state_eme2000().1.to_vec())
     }
 
     /// GM [m^3/s^2], or None when the message has none.

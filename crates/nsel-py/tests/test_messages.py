@@ -65,7 +65,7 @@ def test_read_opm_round_trip(tmp_path: pathlib.Path) -> None:
     opm = nsel.read_opm(tmp_path / "state.opm")
     assert opm.epoch == "2027-01-01T00:00:00.000000000" and opm.frame == "EME2000"
     assert opm.mass_kg == 3000.0 and opm.mu is None
-    r, v = opm.state
+    r, v = opm.r, opm.v
     r0, v0 = p.scenario.initial_state
     np.testing.assert_allclose(r, r0, atol=1e-6)
     kept = p.dv_magnitude >= 1e-6
@@ -88,7 +88,7 @@ def test_read_opm_errors_name_line_and_keyword() -> None:
     with pytest.raises(FileNotFoundError):
         nsel.read_opm(DATA / "missing.opm")
     gcrf = nsel.read_opm(DATA / "gcrf.opm")
-    assert gcrf.frame == "GCRF" and gcrf.state[0].shape == (3,)
+    assert gcrf.frame == "GCRF" and gcrf.r.shape == (3,) and gcrf.v.shape == (3,)
 
 
 def test_messages_need_an_epoch_and_a_mass() -> None:
