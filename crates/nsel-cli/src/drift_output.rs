@@ -23,26 +23,18 @@ pub fn trajectory_table(scenario: &Scenario, traj: &Trajectory) -> String {
         traj.model.as_str(),
         traj.samples.len()
     );
-    let _ = writeln!(
-        s,
-        "start {} UTC: longitude {:.6} deg E, latitude {:.6} deg, a {:.3} km, e {:.3e}, i {:.6} deg",
-        first.epoch.format_utc(),
-        first.longitude_deg,
-        first.latitude_deg,
-        first.classical.a * 1e-3,
-        first.classical.e,
-        first.classical.i.to_degrees()
-    );
-    let _ = writeln!(
-        s,
-        "end   {} UTC: longitude {:.6} deg E, latitude {:.6} deg, a {:.3} km, e {:.3e}, i {:.6} deg",
-        last.epoch.format_utc(),
-        last.longitude_deg,
-        last.latitude_deg,
-        last.classical.a * 1e-3,
-        last.classical.e,
-        last.classical.i.to_degrees()
-    );
+    for (label, sample) in [("start", first), ("end  ", last)] {
+        let _ = writeln!(
+            s,
+            "{label} {} UTC: longitude {:.6} deg E, latitude {:.6} deg, a {:.3} km, e {:.3e}, i {:.6} deg",
+            sample.epoch.format_utc(),
+            sample.longitude_deg,
+            sample.latitude_deg,
+            sample.classical.a * 1e-3,
+            sample.classical.e,
+            sample.classical.i.to_degrees()
+        );
+    }
     let _ = writeln!(
         s,
         "longitude drift {:.6} deg (mean rate {:.6e} deg/day), inclination change {:.6e} deg\n",
