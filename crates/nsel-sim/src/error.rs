@@ -68,4 +68,18 @@ pub enum Error {
         /// The coast limit, s.
         limit_s: f64,
     },
+    /// A station-keeping cycle could not be planned.
+    #[error("station-keeping cycle {cycle}: planning failed")]
+    Planning {
+        /// The cycle, from 0.
+        cycle: usize,
+        /// The planner's error.
+        source: nsel_core::Error,
+    },
+    /// A campaign was stopped by its progress callback.
+    #[error("station keeping interrupted after cycle {cycle}")]
+    Interrupted {
+        /// The last cycle completed, from 0.
+        cycle: usize,
+    },
 }

@@ -22,6 +22,7 @@
 //! * [`integrator`]: DOP853 with dense output, generic over the ODE.
 //! * [`events`]: root finding on the dense output.
 //! * [`propagator`]: the [`propagator::Perturbed`] propagator (central attraction added last).
+//! * [`stationkeeping`]: a campaign of station-keeping cycles in a longitude/latitude box.
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
@@ -34,6 +35,7 @@ pub mod forces;
 pub mod integrator;
 pub mod propagator;
 pub(crate) mod series;
+pub mod stationkeeping;
 pub mod time;
 
 pub use error::{Error, Result};
