@@ -8,6 +8,7 @@
 mod drift_output;
 mod output;
 mod plot;
+mod station;
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -34,6 +35,9 @@ enum Command {
     /// Free drift of the scenario's initial state (no burns) through its `[dynamics]` model, with
     /// the sub-satellite point and the elements at each sample. Needs the scenario's epoch.
     Propagate(PropagateArgs),
+    /// A station-keeping campaign in the perturbed environment: maneuver cycles that keep the
+    /// satellite in its longitude/latitude box (the scenario's [station] table).
+    StationKeep(station::StationArgs),
 }
 
 #[derive(clap::Args, Debug)]
@@ -110,7 +114,7 @@ struct ValidateArgs {
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-enum Format {
+pub(crate) enum Format {
     /// A readable table.
     Table,
     /// The JSON report.
@@ -142,9 +146,9 @@ enum SolverArg {
 }
 
 /// A failure with its exit code; the message is printed on one line to stderr.
-struct Failure {
-    code: u8,
-    message: String,
+pub(crate) struct Failure {
+    pub(crate) code: u8,
+    pub(crate) message: String,
 }
 
 impl From<ScenarioError> for Failure {
@@ -190,6 +194,7 @@ fn main() -> ExitCode {
         Command::Plan(args) => run_plan(&args),
         Command::Validate(args) => run_validate(&args),
         Command::Propagate(args) => run_propagate(&args),
+        Command::StationKeep(args) => station::run_station(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -276,7 +281,7 @@ fn run_plan(args: &PlanArgs) -> Result<(), Failure> {
 
 /// The CREATION_DATE of a written message: `--creation-date`, else
 /// [`messages::creation_date_now`].
-fn creation_date(arg: Option<&str>) -> Result<Epoch, Failure> {
+pub(crate) fn creation_date(arg: Option<&str>) -> Result<Epoch, Failure> {
     match arg {
         Some(text) => Epoch::parse(text).map_err(|e| Failure {
             code: 2,
@@ -378,7 +383,7 @@ fn run_validate(args: &ValidateArgs) -> Result<(), Failure> {
     emit(args.output.as_deref(), &text)
 }
 
-fn emit(path: Option<&Path>, text: &str) -> Result<(), Failure> {
+pub(crate) fn emit(path: Option<&Path>, text: &str) -> Result<(), Failure> {
     match path {
         None => {
             use std::io::Write;

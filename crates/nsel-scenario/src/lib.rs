@@ -15,6 +15,7 @@ pub mod propagate;
 pub mod report;
 mod scenario;
 mod spacecraft;
+pub mod station;
 
 pub use dynamics::{Dynamics, MAX_GRAVITY_DEGREE, Model};
 pub use error::ScenarioError;

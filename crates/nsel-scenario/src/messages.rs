@@ -72,7 +72,7 @@ fn epoch(scenario: &Scenario, output: &'static str) -> Result<Epoch, ScenarioErr
     })
 }
 
-fn names(scenario: &Scenario) -> (String, String) {
+pub(crate) fn names(scenario: &Scenario) -> (String, String) {
     let s = &scenario.spacecraft;
     (
         s.object_name
@@ -270,7 +270,7 @@ pub fn plan_oem(
 }
 
 /// The OEM of the scenario's spacecraft: its names, one header comment, nsel's interpolation.
-fn scenario_oem(
+pub(crate) fn scenario_oem(
     scenario: &Scenario,
     creation_date: Epoch,
     comment: String,

@@ -227,7 +227,7 @@ pub fn perturbed_flight(scenario: &Scenario) -> nsel_core::Result<PerturbedFligh
 }
 
 /// J2000.0, 2000-01-01T12:00:00 TT.
-fn j2000_tt() -> Epoch {
+pub(crate) fn j2000_tt() -> Epoch {
     // A constant text: it parses.
     Epoch::parse("2000-01-01T12:00:00 TT").unwrap_or_else(|_| unreachable!())
 }
