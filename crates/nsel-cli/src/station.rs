@@ -5,7 +5,8 @@ use std::ops::ControlFlow;
 use std::path::PathBuf;
 
 use nsel_scenario::station::{
-    StationScenario, station_csv, station_json, station_oem, station_opm, station_report, station_table,
+    StationScenario, station_csv, station_json, station_oem, station_opm, station_report,
+    station_table,
 };
 
 use crate::{Failure, Format, creation_date, emit};
@@ -73,12 +74,18 @@ pub fn run_station(args: &StationArgs) -> Result<(), Failure> {
         Format::Table => station_table(&report),
         Format::Json => station_json(&report) + "\n",
         Format::Csv => station_csv(&report),
-        Format::Opm | Format::Oem => {
-            station_opm(&scenario, &campaign, creation_date(args.creation_date.as_deref())?)?
-        }
+        Format::Opm | Format::Oem => station_opm(
+            &scenario,
+            &campaign,
+            creation_date(args.creation_date.as_deref())?,
+        )?,
     };
     if let Some(path) = &args.oem {
-        let oem = station_oem(&scenario, &campaign, creation_date(args.creation_date.as_deref())?)?;
+        let oem = station_oem(
+            &scenario,
+            &campaign,
+            creation_date(args.creation_date.as_deref())?,
+        )?;
         emit(Some(path), &oem)?;
     }
     emit(args.output.as_deref(), &text)

@@ -95,7 +95,11 @@ fn three_cycles_at_19_2_east_hold_the_box_at_the_free_drift_cost() {
     eprintln!("E-W {ew} m/s vs {drift} + {ecc} m/s");
     assert!((ew / (drift + ecc) - 1.0).abs() < 0.3);
     // Propellant by the rocket equation at 290 s.
-    let kg: f64 = campaign.maneuvers.iter().filter_map(|m| m.propellant_kg).sum();
+    let kg: f64 = campaign
+        .maneuvers
+        .iter()
+        .filter_map(|m| m.propellant_kg)
+        .sum();
     assert!((kg / (3000.0 * campaign.dv_total() / (290.0 * 9.806_65)) - 1.0).abs() < 0.01);
 }
 

@@ -26,8 +26,8 @@ use nsel_sim::stationkeeping::{Campaign, CycleReport, StationSettings, station_k
 use serde::Deserialize;
 
 pub use report::{
-    CycleJson, ManeuverJson, StationReport, station_csv, station_json, station_oem, station_opm, station_report,
-    station_table,
+    CycleJson, ManeuverJson, StationReport, station_csv, station_json, station_oem, station_opm,
+    station_report, station_table,
 };
 
 use crate::dynamics::Model;
@@ -135,8 +135,7 @@ impl StationScenario {
                         "missing key: the slot's geostationary start needs the epoch".into(),
                     )
                 })?;
-            let epoch =
-                Epoch::parse(epoch_text).map_err(|e| value("epoch", e.to_string()))?;
+            let epoch = Epoch::parse(epoch_text).map_err(|e| value("epoch", e.to_string()))?;
             let ut1 = table
                 .get("dynamics")
                 .and_then(|d| d.get("ut1_minus_utc_s"))
@@ -186,7 +185,9 @@ impl StationScenario {
                 .latitude_box_deg
                 .map_or(defaults.latitude_box, f64::to_radians),
             cycle_s: station.cycle_days.map_or(defaults.cycle_s, |d| d * days),
-            duration_s: station.duration_days.map_or(defaults.duration_s, |d| d * days),
+            duration_s: station
+                .duration_days
+                .map_or(defaults.duration_s, |d| d * days),
             eccentricity_radius: station.eccentricity_radius,
             burn_spacing: station
                 .burn_spacing_deg
@@ -215,7 +216,11 @@ impl StationScenario {
     ) -> Result<Campaign, ScenarioError> {
         let s = &self.scenario;
         let epoch = s.epoch.ok_or_else(|| {
-            crate::messages::needs("station keeping", "epoch", "add `epoch = \"2027-01-01T00:00:00 UTC\"`")
+            crate::messages::needs(
+                "station keeping",
+                "epoch",
+                "add `epoch = \"2027-01-01T00:00:00 UTC\"`",
+            )
         })?;
         let selection = s.dynamics.force_selection(&s.spacecraft).map_err(|key| {
             crate::messages::needs(

@@ -197,7 +197,13 @@ pub fn station_table(report: &StationReport) -> String {
     let _ = writeln!(
         out,
         "{:>5} {:>24} {:>10} {:>11} {:>11} {:>14} {:>14}",
-        "cycle", "start (UTC)", "dv (m/s)", "N-S (m/s)", "E-W (m/s)", "max|lon| (deg)", "max|lat| (deg)"
+        "cycle",
+        "start (UTC)",
+        "dv (m/s)",
+        "N-S (m/s)",
+        "E-W (m/s)",
+        "max|lon| (deg)",
+        "max|lat| (deg)"
     );
     for (k, c) in r.cycles.iter().enumerate() {
         let _ = writeln!(
@@ -224,7 +230,12 @@ pub fn station_csv(report: &StationReport) -> String {
         let _ = writeln!(
             out,
             "{},{},{:.9},{:.9},{:.9},{:.9},{kg}",
-            m.cycle, m.epoch_utc, m.dv_rtn_m_s[0], m.dv_rtn_m_s[1], m.dv_rtn_m_s[2], m.magnitude_m_s
+            m.cycle,
+            m.epoch_utc,
+            m.dv_rtn_m_s[0],
+            m.dv_rtn_m_s[1],
+            m.dv_rtn_m_s[2],
+            m.magnitude_m_s
         );
     }
     out

@@ -226,13 +226,9 @@ pub fn station_keep(
         let flight = PerturbedFlight::new(p, t_start);
         let plan_for = |target: &MeanTarget| -> Result<Plan> {
             let elements = osculating_target(&free, target, &orientation)?;
-            plan_with(
-                &state,
-                &elements,
-                &config,
-                &flight,
-                &mut |_| ControlFlow::Continue(()),
-            )
+            plan_with(&state, &elements, &config, &flight, &mut |_| {
+                ControlFlow::Continue(())
+            })
             .map_err(|source| Error::Planning {
                 cycle: index,
                 source,
@@ -368,7 +364,10 @@ fn execute(
                 },
             );
         }
-        if samples.last().is_some_and(|s| s.t_tt_j2000_s < t_stop - 1e-6) {
+        if samples
+            .last()
+            .is_some_and(|s| s.t_tt_j2000_s < t_stop - 1e-6)
+        {
             samples.push(Sample {
                 t_tt_j2000_s: t_stop,
                 state: end,

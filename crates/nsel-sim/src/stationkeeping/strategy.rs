@@ -119,9 +119,8 @@ impl BoxStrategy {
         let da = -(2.0 * a / (3.0 * n)) * (drift_rate - d_free);
         let t_mid = 0.5 * (t_b + t_end);
         let sun = sun_right_ascension(t_mid, orientation);
-        let half_drift = |end: [f64; 2], start: [f64; 2]| {
-            [0.5 * (end[0] - start[0]), 0.5 * (end[1] - start[1])]
-        };
+        let half_drift =
+            |end: [f64; 2], start: [f64; 2]| [0.5 * (end[0] - start[0]), 0.5 * (end[1] - start[1])];
         let de = half_drift(free.at_end.e_vector, free.at_burns.e_vector);
         let di = half_drift(free.at_end.i_vector, free.at_burns.i_vector);
         MeanTarget {
