@@ -9,9 +9,11 @@
 //!   slot, on the side `A` pushes to) with drift rate `-A T / 2` spans
 //!   `[L_s - A T^2 / 8, L_s]`, centred on the slot. Each cycle re-aims at `L_s` at its end from
 //!   the longitude it has (a dead-beat correction of the previous cycles' errors): the drift rate
-//!   after the burns is `D = (L_s - L_b - A tau^2 / 2) / tau`, `tau = t_end - t_b`, with `L_b`
-//!   the free drift's mean longitude at `t_b` moved by the drift change over the half orbit in
-//!   which the burns act. The change of mean semi-major axis is `da = -(2 a / 3 n) (D - D_free)`
+//!   after the burns is `D = D_free + (L_s - L_end - S) / tau`, `tau = t_end - t_b`, with `L_end`
+//!   the free drift's own mean longitude at `t_end` (its daily mean, which holds the luni-solar
+//!   fortnightly terms that no parabola follows), `D_free` its fitted drift rate at `t_b` and `S`
+//!   the change of mean longitude at `t_b` that the burns make ([`longitude_shift`]; first
+//!   estimated as burns acting half an orbit before `t_b`). The change of mean semi-major axis is `da = -(2 a / 3 n) (D - D_free)`
 //!   (from `n = sqrt(mu / a^3)`).
 //! * **Inclination** (Soop Sec 7.2): the mean inclination vector after the burns is the negative
 //!   of half the free drift over the rest of the cycle, so that the luni-solar drift carries it
@@ -106,14 +108,14 @@ impl BoxStrategy {
         let tau = t_end - t_b;
         let acc = fit.acceleration;
         let entry = acc * self.cycle_s * self.cycle_s / 16.0;
-        let (l_b, d_free) = (fit.offset_at(t_b), fit.rate_at(t_b));
-        let drift_rate = match shift {
-            Some(shift) => (entry - l_b - shift - 0.5 * acc * tau * tau) / tau,
-            None => {
-                let half = 0.5 * SIDEREAL_DAY_S;
-                (entry - l_b + d_free * half - 0.5 * acc * tau * tau) / (tau + half)
-            }
-        };
+        // The free drift's own mean longitude at the cycle's end (not the parabola's: the
+        // luni-solar fortnightly terms do not follow it).
+        let (l_end, d_free) = (free.at_end.longitude_offset, fit.rate_at(t_b));
+        let drift_rate = d_free
+            + match shift {
+                Some(shift) => (entry - l_end - shift) / tau,
+                None => (entry - l_end) / (tau + 0.5 * SIDEREAL_DAY_S),
+            };
         let a = free.at_burns.a;
         let n = (mu / (a * a * a)).sqrt();
         let da = -(2.0 * a / (3.0 * n)) * (drift_rate - d_free);
