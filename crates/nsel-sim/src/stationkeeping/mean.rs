@@ -169,7 +169,7 @@ impl LongitudeFit {
             (Some(a), Some(b)) => b.t_tt_j2000_s - a.t_tt_j2000_s,
             _ => 0.0,
         };
-        if !(span >= 2.0 * SIDEREAL_DAY_S) {
+        if span.is_nan() || span < 2.0 * SIDEREAL_DAY_S {
             return Err(Error::InvalidParameter {
                 name: "points",
                 value: span,

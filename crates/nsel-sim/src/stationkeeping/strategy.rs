@@ -190,7 +190,7 @@ pub fn osculating_target(
     let w = Vector3::new(osc.zeta * s, -osc.psi * s, 2.0 * cos_half * cos_half - 1.0) + di;
     let w = w / w.norm();
     let cos_half = (0.5 * (1.0 + w.z)).sqrt();
-    if !(cos_half > 0.0) {
+    if cos_half.is_nan() || cos_half <= 0.0 {
         return Err(Error::InvalidParameter {
             name: "inclination",
             value: w.z,
