@@ -51,10 +51,7 @@ pub fn write_figures(dir: &Path, scenario: &Scenario, plan: &Plan) -> Result<(),
         dir,
         &[
             ("burns.svg", burns_figure(name, plan)),
-            (
-                "errors.svg",
-                errors_figure(name, plan, scenario.config.history_step)?,
-            ),
+            ("errors.svg", errors_figure(name, scenario, plan)?),
         ],
     )
 }
@@ -154,9 +151,10 @@ fn scenario_spacing(plan: &Plan) -> f64 {
     }
 }
 
-fn errors_figure(name: &str, plan: &Plan, history_step: f64) -> Result<String, String> {
+fn errors_figure(name: &str, scenario: &Scenario, plan: &Plan) -> Result<String, String> {
     let target = plan.target.to_classical().map_err(|e| e.to_string())?;
-    let history = plan.history(history_step).map_err(|e| e.to_string())?;
+    // The flown trajectory, through the model it was flown in.
+    let history = nsel_scenario::flown::history(scenario, plan).map_err(|e| e.to_string())?;
     let errors: Vec<(f64, ElementErrors)> = history
         .iter()
         .map(|h| (h.t / 3600.0, ElementErrors::between(&h.classical, &target)))

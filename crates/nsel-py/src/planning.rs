@@ -22,6 +22,7 @@ use pyo3::types::PyBytes;
 use crate::arrays::{StateArrays, int_out, matrix, matrix_out, vec_out, vector, vector_of};
 use crate::elements::classical;
 use crate::errors::{CoreError, CoreResultExt, invalid_input, scenario_error};
+use crate::propagation::{PyDynamics, PySpacecraft};
 
 /// Degrees to radians, written as the scenario files are read (`spacing_deg * DEG_TO_RAD`), so the same
 /// spacing in degrees gives the same radians bit for bit.
@@ -89,6 +90,28 @@ fn state_out<'py>(py: Python<'py>, s: &CartesianState) -> StateArrays<'py> {
         vec_out(py, s.r.iter().copied().collect()),
         vec_out(py, s.v.iter().copied().collect()),
     )
+}
+
+/// `base` (the mass and Isp arguments) with the solar-pressure properties of `given`; a mass in
+/// both must agree.
+fn with_spacecraft(base: Spacecraft, given: Option<&PySpacecraft>) -> PyResult<Spacecraft> {
+    let Some(given) = given.map(|g| &g.inner) else {
+        return Ok(base);
+    };
+    let mass_kg = match (base.mass_kg, given.mass_kg) {
+        (Some(a), Some(b)) if a != b => {
+            return Err(invalid_input(format!(
+                "mass_kg: {a} kg and spacecraft.mass_kg {b} kg disagree (give one)"
+            )));
+        }
+        (a, b) => a.or(b),
+    };
+    Ok(Spacecraft {
+        mass_kg,
+        srp_area_m2: given.srp_area_m2,
+        cr: given.cr,
+        ..base
+    })
 }
 
 /// A correction problem: initial state, target, burn spacing, revolutions, strategy and mu, in SI
@@ -160,7 +183,7 @@ impl PyScenario {
 #[pymethods]
 impl PyScenario {
     #[new]
-    #[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback", solver = "structured", name = None, epoch = None, mass_kg = None, isp_s = None))]
+    #[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback", solver = "structured", name = None, epoch = None, mass_kg = None, isp_s = None, dynamics = None, spacecraft = None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         initial: &Bound<'_, PyAny>,
@@ -174,6 +197,8 @@ impl PyScenario {
         epoch: Option<&str>,
         mass_kg: Option<f64>,
         isp_s: Option<f64>,
+        dynamics: Option<PyRef<'_, PyDynamics>>,
+        spacecraft: Option<PyRef<'_, PySpacecraft>>,
     ) -> PyResult<Self> {
         let epoch = epoch
             .map(|text| Epoch::parse(text).map_err(|e| invalid_input(format!("epoch: {e}"))))
@@ -202,22 +227,33 @@ impl PyScenario {
         let t = vector_of(target, "target", &[5, 6])?;
         let target =
             TargetElements::from_classical(t[0], t[1], t[2], t[3], t[4]).py_context("target")?;
-        Ok(Self {
-            inner: Scenario {
-                name,
-                epoch,
-                spacecraft: Spacecraft {
-                    mass_kg,
-                    isp_s,
-                    ..Spacecraft::default()
-                },
-                dynamics: nsel_scenario::Dynamics::default(),
-                min_burn_m_s: DEFAULT_MIN_BURN_M_S,
-                initial: Initial::Classical(initial),
-                target,
-                config,
+        let spacecraft = with_spacecraft(
+            Spacecraft {
+                mass_kg,
+                isp_s,
+                ..Spacecraft::default()
             },
-        })
+            spacecraft.as_deref(),
+        )?;
+        let scenario = Scenario {
+            name,
+            epoch,
+            spacecraft,
+            dynamics: dynamics.map_or_else(nsel_scenario::Dynamics::default, |d| d.inner),
+            min_burn_m_s: DEFAULT_MIN_BURN_M_S,
+            initial: Initial::Classical(initial),
+            target,
+            config,
+        };
+        // What the model needs (the epoch, SRP's spacecraft data, GM = MU_EARTH), up front, as
+        // a scenario file's `[dynamics]` is checked when it is read.
+        nsel_scenario::flown::Replay::of(&scenario).map_err(|e| match e {
+            nsel_core::Error::Dynamics { message, .. } => {
+                invalid_input(format!("dynamics: {message}"))
+            }
+            other => CoreError::from(other).into(),
+        })?;
+        Ok(Self { inner: scenario })
     }
 
     /// Reads a scenario file of the `nsel` command line: TOML, or JSON if the name ends in .json
@@ -400,7 +436,7 @@ impl PyPlan {
     fn history(&self, py: Python<'_>) -> PyResult<&[HistorySample]> {
         self.history
             .get_or_try_init(py, || {
-                self.plan.history(self.scenario.config.history_step).py()
+                nsel_scenario::flown::history(&self.scenario, &self.plan).py()
             })
             .map(Vec::as_slice)
     }
@@ -759,7 +795,7 @@ impl PyPlan {
 /// SolverError
 ///     The conic solver failed; ShootingError if shooting did not converge.
 #[pyfunction]
-#[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback", solver = "structured", epoch = None, mass_kg = None, isp_s = None))]
+#[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback", solver = "structured", epoch = None, mass_kg = None, isp_s = None, dynamics = None, spacecraft = None))]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn plan(
     py: Python<'_>,
@@ -773,6 +809,8 @@ pub(crate) fn plan(
     epoch: Option<&str>,
     mass_kg: Option<f64>,
     isp_s: Option<f64>,
+    dynamics: Option<PyRef<'_, PyDynamics>>,
+    spacecraft: Option<PyRef<'_, PySpacecraft>>,
 ) -> PyResult<PyPlan> {
     PyScenario::new(
         initial,
@@ -786,6 +824,8 @@ pub(crate) fn plan(
         epoch,
         mass_kg,
         isp_s,
+        dynamics,
+        spacecraft,
     )?
     .run(py)
 }

@@ -27,7 +27,7 @@ use crate::errors::{invalid_input, propagation_error};
 #[pyclass(frozen, eq, module = "nsel", name = "Dynamics")]
 #[derive(Clone, PartialEq)]
 pub(crate) struct PyDynamics {
-    inner: Dynamics,
+    pub(crate) inner: Dynamics,
 }
 
 #[pymethods]
@@ -136,7 +136,7 @@ impl PyDynamics {
 #[pyclass(frozen, eq, module = "nsel", name = "Spacecraft")]
 #[derive(Clone, PartialEq)]
 pub(crate) struct PySpacecraft {
-    inner: Spacecraft,
+    pub(crate) inner: Spacecraft,
 }
 
 #[pymethods]

@@ -10,10 +10,10 @@ use nsel_ccsds::{
     BurnOut, Epoch, Interpolation, InterpolationMethod, OemOut, OemSegmentOut, OemState, OpmOut,
     write_oem, write_opm,
 };
-use nsel_core::kepler::propagate;
+use nsel_core::Num;
 use nsel_core::plan::Plan;
-use nsel_core::{CartesianState, Num};
 
+use crate::flown::{Replay, coasts};
 use crate::propagate::Trajectory;
 use crate::{Scenario, ScenarioError};
 
@@ -149,41 +149,24 @@ pub fn plan_opm(
     })?)
 }
 
-/// One coast arc of the flight: from a state at time `t` (s since the start) until `end`.
-struct Arc {
-    t: f64,
-    state: CartesianState,
-    end: f64,
-}
-
 /// The plan's executed trajectory as an OEM (KVN, version 3.0, EME2000, UTC), sampled every
 /// `step_s` from the start of each segment. A segment ends at each burn of at least
 /// `scenario.min_burn_m_s`, where the next begins: the states before and after the burn both
 /// appear at its epoch. The last segment coasts one period of the final orbit past the plan's
-/// end. States are exact two-body propagations of the executed burns.
+/// end. The states are the flown trajectory, re-flown through the scenario's `[dynamics]` model
+/// ([`crate::flown`]): exact two-body propagations of the executed burns, or nsel-sim's dense
+/// output of the perturbed coasts.
 ///
 /// # Errors
-/// [`ScenarioError::Value`] for a plan flown through the perturbed model, whose coasts two-body
-/// resampling would misrepresent (until the OEM samples the flown trajectory);
 /// [`ScenarioError::Needs`] without an epoch; [`ScenarioError::Value`] for a step outside
-/// 1 ms to 1e7 s or more than [`MAX_OEM_STATES`] states; [`ScenarioError::Message`] if the writer
-/// refuses a value.
+/// 1 ms to 1e7 s or more than [`MAX_OEM_STATES`] states; [`ScenarioError::Core`] if a coast
+/// cannot be re-flown; [`ScenarioError::Message`] if the writer refuses a value.
 pub fn plan_oem(
     scenario: &Scenario,
     plan: &Plan,
     step_s: f64,
     creation_date: Epoch,
 ) -> Result<String, ScenarioError> {
-    if scenario.dynamics.model != crate::Model::TwoBody {
-        return Err(ScenarioError::Value {
-            path: "[dynamics]".into(),
-            key: "dynamics.model".into(),
-            problem: format!(
-                "an OEM of a plan flown through the {} model is not written yet: it would resample the coasts with two-body motion, which is not the flown trajectory (write the OPM, or fly the plan two-body)",
-                scenario.dynamics.model.as_str()
-            ),
-        });
-    }
     let start = epoch(scenario, "an OEM")?;
     let step_error = |problem: String| ScenarioError::Value {
         path: "--step-s".into(),
@@ -206,55 +189,51 @@ pub fn plan_oem(
             Num(end)
         )));
     }
-    // The coast arcs between all burns, and the segment breaks at the significant ones.
-    let mut arcs = Vec::with_capacity(plan.burns.len() + 1);
-    let mut breaks = Vec::new();
-    let (mut t, mut state) = (0.0, plan.initial_state);
-    for burn in &plan.burns {
-        arcs.push(Arc {
-            t,
-            state,
-            end: burn.t,
-        });
-        if burn.magnitude() >= scenario.min_burn_m_s {
-            breaks.push(arcs.len());
-        }
-        (t, state) = (burn.t, burn.state_after());
-    }
-    arcs.push(Arc { t, state, end });
-    // At a burn's epoch the last arc of a segment gives the state before the burn, the first arc of
-    // the next the state after it.
-    let sample = |arc: &Arc, at: f64| -> Result<OemState, ScenarioError> {
-        let s = if at == arc.t {
-            arc.state
-        } else {
-            let n = propagate(&arc.state.to_nonsingular(mu)?, at - arc.t, mu)?;
-            CartesianState::from_nonsingular(&n, mu)?
-        };
-        Ok(OemState {
-            epoch: start.add_seconds(at)?,
-            r_m: s.r.into(),
-            v_m_s: s.v.into(),
-            a_m_s2: None,
-        })
-    };
+    let replay = Replay::of(scenario)?;
+    // The coasts between all burns, and the segment breaks at the significant ones.
+    let arcs = coasts(plan, period)?;
+    let breaks: Vec<usize> = plan
+        .burns
+        .iter()
+        .enumerate()
+        .filter(|(_, burn)| burn.magnitude() >= scenario.min_burn_m_s)
+        .map(|(k, _)| k + 1)
+        .collect();
     let mut segments = Vec::with_capacity(breaks.len() + 1);
     let mut first = 0;
     for last in breaks.iter().copied().chain([arcs.len()]) {
         let group = &arcs[first..last];
-        let (t0, t1) = (group[0].t, group[group.len() - 1].end);
-        let mut states = Vec::new();
+        let (t0, t1) = (group[0].t, group[group.len() - 1].end_time());
+        // The sample times (and offsets into their coast) of each coast of the segment. At a
+        // burn's epoch the last coast of a segment gives the state before the burn, the first
+        // coast of the next the state after it.
+        let mut at: Vec<Vec<(f64, f64)>> = vec![Vec::new(); group.len()];
         let mut k = 0usize;
         loop {
-            let at = t0 + k as f64 * step_s;
-            if at >= t1 {
+            let t = t0 + k as f64 * step_s;
+            if t >= t1 {
                 break;
             }
-            let arc = group.iter().rev().find(|a| a.t <= at).unwrap_or(&group[0]);
-            states.push(sample(arc, at)?);
+            let i = group.iter().rposition(|a| a.t <= t).unwrap_or(0);
+            at[i].push((t, t - group[i].t));
             k += 1;
         }
-        states.push(sample(&group[group.len() - 1], t1)?);
+        at[group.len() - 1].push((t1, t1 - group[group.len() - 1].t));
+        let mut states = Vec::new();
+        for (coast, times) in group.iter().zip(&at) {
+            if times.is_empty() {
+                continue;
+            }
+            let offsets: Vec<f64> = times.iter().map(|&(_, tau)| tau).collect();
+            for (&(t, _), s) in times.iter().zip(replay.states(coast, &offsets)?) {
+                states.push(OemState {
+                    epoch: start.add_seconds(t)?,
+                    r_m: s.r.into(),
+                    v_m_s: s.v.into(),
+                    a_m_s2: None,
+                });
+            }
+        }
         segments.push(OemSegmentOut {
             comments: Vec::new(),
             states,
@@ -262,7 +241,8 @@ pub fn plan_oem(
         first = last;
     }
     let comment = format!(
-        "nsel plan: executed two-body trajectory, {} segments split at burns of at least {} m/s; the last coasts one orbit past the plan's end",
+        "nsel plan: executed {} trajectory, {} segments split at burns of at least {} m/s; the last coasts one orbit past the plan's end",
+        scenario.dynamics.model.as_str(),
         segments.len(),
         Num(scenario.min_burn_m_s)
     );

@@ -48,9 +48,8 @@ pub struct PlanReport {
     pub final_error_nonsingular: NonsingularErrorJson,
     /// The state after the last burn.
     pub final_state: StateJson,
-    /// Osculating classical elements along the trajectory. The coasts are resampled with
-    /// two-body motion ([`Plan::history`]): for a perturbed flight only the samples at the burns
-    /// are flown states.
+    /// Osculating classical elements along the flown trajectory, through the model it was flown
+    /// in ([`crate::flown::history`]).
     pub history: Vec<HistoryJson>,
 }
 
@@ -170,7 +169,8 @@ pub struct HistoryJson {
 /// Builds the report of `plan`, planned from `scenario`.
 ///
 /// # Errors
-/// Only for an invalid target (impossible for a validated scenario).
+/// An invalid target (impossible for a validated scenario), or a perturbed coast that cannot be
+/// re-flown for the history ([`crate::flown::history`]).
 pub fn plan_report(scenario: &Scenario, plan: &Plan) -> nsel_core::Result<PlanReport> {
     let err = plan.final_error()?;
     let ns = plan.final_error_nonsingular();
@@ -252,8 +252,7 @@ pub fn plan_report(scenario: &Scenario, plan: &Plan) -> nsel_core::Result<PlanRe
             r_m: plan.final_state.r.into(),
             v_m_s: plan.final_state.v.into(),
         },
-        history: plan
-            .history(config.history_step)?
+        history: crate::flown::history(scenario, plan)?
             .iter()
             .map(|h| HistoryJson {
                 t_s: h.t,

@@ -5,8 +5,10 @@
 
 use std::path::Path;
 
-use nsel_core::plan::Plan;
+use nsel_core::plan::{Plan, TwoBody};
+use nsel_scenario::flown::{self, Replay, coasts};
 use nsel_scenario::{Model, Scenario};
+use nsel_sim::propagator::NoHandler;
 
 /// Example 3's two-body shooting cost, m/s (1 orbit).
 const TWO_BODY_SHOOTING_COST: f64 = 16.765;
@@ -115,13 +117,102 @@ fn perturbed_example3_feedback_reports_its_final_errors() {
     assert!(amax(&last) < 2.0 * amax(&second), "{second:?} -> {last:?}");
 }
 
+/// The drift scenario's plan (one orbit of shooting, 12 burns 2 h apart, full model with SRP).
+fn geo_drift() -> Scenario {
+    let path =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/scenarios/geo-drift-30e.toml");
+    Scenario::from_path(&path).unwrap()
+}
+
+fn distance(a: &[f64; 3], b: &[f64; 3]) -> f64 {
+    (0..3).map(|k| (a[k] - b[k]).powi(2)).sum::<f64>().sqrt()
+}
+
 #[test]
-fn perturbed_plan_refuses_a_kepler_oem() {
-    let scenario = example3("shooting", 1, "perturbed");
+fn perturbed_history_and_oem_are_the_flown_trajectory() {
+    let scenario = geo_drift();
+    assert_eq!(scenario.dynamics.model, Model::Perturbed);
     let plan = scenario.plan().unwrap();
+    let replay = Replay::of(&scenario).unwrap();
+    let Replay::Perturbed(flight) = &replay else {
+        panic!("a perturbed scenario re-flies through the perturbed model")
+    };
+    let arcs = coasts(&plan, 0.0).unwrap();
+    assert_eq!(arcs.len(), plan.burns.len());
+    let (mut worst_kepler, mut worst_independent) = (0.0f64, 0.0f64);
+    for (coast, burn) in arcs.iter().zip(&plan.burns) {
+        let duration = coast.end_time() - coast.t;
+        let half = 0.5 * duration;
+        let states = replay
+            .states(coast, &[0.0, half, duration - 1e-3, duration])
+            .unwrap();
+        // The re-flight ends exactly on the flown state before the burn, and its dense output
+        // joins it continuously.
+        assert_eq!(states[3], burn.state_before);
+        assert_eq!(states[0], coast.state);
+        let near = distance(&states[2].r.into(), &burn.state_before.r.into());
+        assert!(
+            near < 1e-3 * 3.1e3 + 1e-3,
+            "{near} m from the burn 1 ms before it"
+        );
+        // An independent integration by time (other steps) agrees to integration tolerance.
+        let independent = flight
+            .coast_observed(&coast.state, coast.t, half, &mut NoHandler)
+            .unwrap();
+        worst_independent =
+            worst_independent.max(distance(&independent.r.into(), &states[1].r.into()));
+        // A Kepler resampling from the coast's start does not: it misses the burn by far more.
+        let kepler = Replay::TwoBody(TwoBody { mu: plan.mu })
+            .states(coast, &[duration])
+            .unwrap()[0];
+        worst_kepler = worst_kepler.max(distance(&kepler.r.into(), &burn.state_before.r.into()));
+    }
+    println!(
+        "re-flown vs independent integration, mid-coast: {worst_independent:.3e} m; Kepler resampling misses the burns by up to {worst_kepler:.3} m"
+    );
+    assert!(worst_independent < 0.01, "{worst_independent} m");
+    assert!(worst_kepler > 1.0, "{worst_kepler} m");
+
+    // The history: the start, the flown states after the burns, dense output in between.
+    let history = flown::history(&scenario, &plan).unwrap();
+    let kepler_history = plan.history(scenario.config.history_step).unwrap();
+    assert_eq!(history.len(), kepler_history.len());
+    assert_eq!(history[0], kepler_history[0]);
+    for burn in &plan.burns {
+        let h = history.iter().find(|h| h.t == burn.t).unwrap();
+        assert_eq!(
+            h.nonsingular,
+            burn.state_after().to_nonsingular(plan.mu).unwrap()
+        );
+    }
+    let differs = history
+        .iter()
+        .zip(&kepler_history)
+        .map(|(a, b)| (a.nonsingular.a - b.nonsingular.a).abs())
+        .fold(0.0f64, f64::max);
+    assert!(
+        differs > 1.0,
+        "the perturbed history is not Kepler's: {differs} m in a"
+    );
+
+    // The OEM: each segment ends on the flown state before its burn and the next starts after it.
     let created = nsel_scenario::Epoch::parse("2027-01-01T00:00:00 UTC").unwrap();
-    let err = nsel_scenario::messages::plan_oem(&scenario, &plan, 60.0, created).unwrap_err();
-    assert!(err.to_string().contains("dynamics.model"), "{err}");
+    let text = nsel_scenario::messages::plan_oem(&scenario, &plan, 600.0, created).unwrap();
+    assert!(text.contains("executed perturbed trajectory"));
+    let oem = nsel_ccsds::parse_oem(&text, None).unwrap();
+    let kept: Vec<_> = plan
+        .burns
+        .iter()
+        .filter(|b| b.magnitude() >= scenario.min_burn_m_s)
+        .collect();
+    assert_eq!(oem.segments.len(), kept.len() + 1);
+    for (k, burn) in kept.iter().enumerate() {
+        let before = oem.segments[k].states.last().unwrap();
+        let after = oem.segments[k + 1].states[0];
+        // The OEM writes km to the millimetre and km/s to the micrometre per second.
+        assert!(distance(&before.r_m, &burn.state_before.r.into()) < 1e-3);
+        assert!(distance(&after.v_m_s, &burn.state_after().v.into()) < 1e-6);
+    }
     let json = nsel_scenario::report::plan_json(&scenario, &plan).unwrap();
     assert!(json.contains("\"dynamics\": \"perturbed\""));
 }

@@ -4,7 +4,7 @@
 use nsel_core::CartesianState;
 use nsel_core::plan::Dynamics;
 
-use super::{NoHandler, Perturbed, wrap_pi};
+use super::{NoHandler, Perturbed, StepHandler, wrap_pi};
 use crate::Error;
 
 /// A [`Perturbed`] propagator with the epoch of the plan's start, flying a plan through the
@@ -30,6 +30,54 @@ impl PerturbedFlight {
     /// The GM of the propagator's central term, m^3/s^2 (the planner should use the same one).
     pub fn mu(&self) -> f64 {
         self.propagator.mu
+    }
+
+    /// The coast of [`Dynamics::coast_to_true_longitude`] (plan time `t`, s since the start), with
+    /// every step handed to `handler` (absolute times, TT s since J2000). Deterministic: the same
+    /// inputs fly the same steps to the same end, so re-flying a plan's coast from its burns
+    /// reproduces the flown trajectory exactly, and a step handler samples it from the dense
+    /// output.
+    ///
+    /// # Errors
+    /// As [`Dynamics::coast_to_true_longitude`].
+    pub fn coast_to_true_longitude_observed(
+        &self,
+        state: &CartesianState,
+        t: f64,
+        lambda_start: f64,
+        lambda_target: f64,
+        handler: &mut dyn StepHandler,
+    ) -> nsel_core::Result<(f64, CartesianState)> {
+        let osculating = state.to_nonsingular(self.propagator.mu)?.lambda;
+        let start = lambda_start + wrap_pi(osculating - lambda_start);
+        let (t_end, s) = self
+            .propagator
+            .coast_to_true_longitude(
+                state,
+                self.t0_tt_j2000_s + t,
+                start,
+                lambda_target.max(start),
+                handler,
+            )
+            .map_err(to_core)?;
+        Ok((t_end - self.t0_tt_j2000_s, s))
+    }
+
+    /// Coasts `state` from plan time `t` (s since the start) for `dt_s` seconds
+    /// ([`Perturbed::coast`]), handing every step to `handler`.
+    ///
+    /// # Errors
+    /// As [`Perturbed::coast`], as core errors.
+    pub fn coast_observed(
+        &self,
+        state: &CartesianState,
+        t: f64,
+        dt_s: f64,
+        handler: &mut dyn StepHandler,
+    ) -> nsel_core::Result<CartesianState> {
+        self.propagator
+            .coast(state, self.t0_tt_j2000_s + t, dt_s, handler)
+            .map_err(to_core)
     }
 }
 
@@ -68,18 +116,6 @@ impl Dynamics for PerturbedFlight {
         lambda_start: f64,
         lambda_target: f64,
     ) -> nsel_core::Result<(f64, CartesianState)> {
-        let osculating = state.to_nonsingular(self.propagator.mu)?.lambda;
-        let start = lambda_start + wrap_pi(osculating - lambda_start);
-        let (t_end, s) = self
-            .propagator
-            .coast_to_true_longitude(
-                state,
-                self.t0_tt_j2000_s + t,
-                start,
-                lambda_target.max(start),
-                &mut NoHandler,
-            )
-            .map_err(to_core)?;
-        Ok((t_end - self.t0_tt_j2000_s, s))
+        self.coast_to_true_longitude_observed(state, t, lambda_start, lambda_target, &mut NoHandler)
     }
 }

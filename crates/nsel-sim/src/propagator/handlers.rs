@@ -99,3 +99,51 @@ impl StepHandler for Sampler {
         }
     }
 }
+
+/// A step handler that samples the dense output at given times (s of TT since J2000,
+/// increasing), each in the step that holds it; times past the last step handed over are left
+/// unsampled (`samples` is then shorter than the list).
+#[derive(Debug, Clone, PartialEq)]
+pub struct AtTimes {
+    times: Vec<f64>,
+    /// The samples so far, one per time reached.
+    pub samples: Vec<Sample>,
+}
+
+impl AtTimes {
+    /// Samples at `times_tt_j2000_s`.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] for a time that is not finite or not after the one before.
+    pub fn new(times_tt_j2000_s: Vec<f64>) -> Result<Self> {
+        let mut last = f64::NEG_INFINITY;
+        for &t in &times_tt_j2000_s {
+            if !(t.is_finite() && t > last) {
+                return Err(Error::InvalidParameter {
+                    name: "times",
+                    value: t,
+                    reason: "must be finite and increasing",
+                });
+            }
+            last = t;
+        }
+        Ok(Self {
+            samples: Vec::with_capacity(times_tt_j2000_s.len()),
+            times: times_tt_j2000_s,
+        })
+    }
+}
+
+impl StepHandler for AtTimes {
+    fn handle_step(&mut self, step: &StepInterpolator<'_>) {
+        while let Some(&t) = self.times.get(self.samples.len()) {
+            if t > step.t_end() {
+                break;
+            }
+            self.samples.push(Sample {
+                t_tt_j2000_s: t,
+                state: step.state_at(t),
+            });
+        }
+    }
+}

@@ -19,7 +19,7 @@ mod handlers;
 
 use driver::{Never, Terminal};
 pub use flight::PerturbedFlight;
-pub use handlers::{NoHandler, Sample, Sampler, StepHandler, StepInterpolator};
+pub use handlers::{AtTimes, NoHandler, Sample, Sampler, StepHandler, StepInterpolator};
 
 /// The state vector of the integration: (r, v) in EME2000, m and m/s.
 pub type State = SVector<f64, 6>;

@@ -207,52 +207,24 @@ impl Plan {
     }
 
     /// Osculating elements along the flown trajectory: at the start, after every burn, and on each
-    /// coast in between at most `step` (rad) apart in mean longitude. Computed on request by exact
-    /// propagation of the coasts, so planning itself never samples.
+    /// coast in between at most `step` (rad) apart in mean longitude ([`Plan::history_times`]).
+    /// Computed on request by exact propagation of the coasts, so planning itself never samples.
     ///
     /// The coasts are resampled with two-body motion (this plan's `mu`): exact for a plan flown
     /// with [`crate::plan::TwoBody`], but only an osculating approximation of the flown coasts for
-    /// any other [`crate::plan::Dynamics`] (the samples after each burn are the flown states; the
-    /// ones between are Kepler arcs from the previous burn, and the last sample before a burn
-    /// does not join the flown state there).
+    /// any other [`crate::plan::Dynamics`]; sample those through the model they were flown in
+    /// (nsel-scenario's `flown::history` does, with the times of [`Plan::history_times`]).
     ///
     /// # Errors
-    /// [`Error::OutOfDomain`] for a step that is not positive or that asks for more than
-    /// [`MAX_HISTORY_SAMPLES`] samples.
+    /// As [`Plan::history_times`].
     pub fn history(&self, step: f64) -> Result<Vec<HistorySample>> {
-        if !(step.is_finite() && step > 0.0) {
-            return Err(Error::OutOfDomain {
-                field: "history step",
-                value: step,
-                expected: "finite and > 0 rad",
-            });
-        }
-        let mut state = self.initial_state;
-        let mut t = 0.0;
-        let mut elements = state.to_nonsingular(self.mu)?;
-        let sweep = |from: &NonsingularElements, dt: f64| dt * from.mean_motion(self.mu) / step;
-        let mut count = 1.0 + self.burns.len() as f64;
-        for burn in &self.burns {
-            let from = state.to_nonsingular(self.mu)?;
-            count += crate::math::floor(sweep(&from, burn.t - t));
-            state = burn.state_after();
-            t = burn.t;
-        }
-        if count > MAX_HISTORY_SAMPLES as f64 {
-            return Err(Error::OutOfDomain {
-                field: "history step",
-                value: step,
-                expected: "large enough for at most 1e7 samples",
-            });
-        }
-        let mut out = Vec::with_capacity(count as usize);
+        let times = self.history_times(step)?;
+        let mut out = Vec::with_capacity(1 + times.iter().map(|c| c.len() + 1).sum::<usize>());
+        let mut elements = self.initial_state.to_nonsingular(self.mu)?;
         out.push(HistorySample::new(&elements, 0.0)?);
-        t = 0.0;
-        for burn in &self.burns {
-            let dt = burn.t - t;
-            let steps = sweep(&elements, dt) as usize;
-            for k in 1..=steps {
-                let tau = dt * k as f64 / (steps + 1) as f64;
+        let mut t = 0.0;
+        for (burn, coast) in self.burns.iter().zip(&times) {
+            for &tau in coast {
                 out.push(HistorySample::new(
                     &propagate(&elements, tau, self.mu)?,
                     t + tau,
@@ -263,5 +235,53 @@ impl Plan {
             out.push(HistorySample::new(&elements, t)?);
         }
         Ok(out)
+    }
+
+    /// The sample times of [`Plan::history`] inside each coast: entry k holds the offsets (s from
+    /// the coast's start, increasing, strictly inside it) on the coast that ends at burn k and
+    /// starts at the plan's start (k = 0) or after burn k - 1. The coast of duration dt gets
+    /// floor(dt n / `step`) equally spaced samples, n the mean motion at its start, so that they
+    /// are at most `step` (rad) apart in mean longitude.
+    ///
+    /// # Errors
+    /// [`Error::OutOfDomain`] for a step that is not positive or that asks for more than
+    /// [`MAX_HISTORY_SAMPLES`] samples in all.
+    pub fn history_times(&self, step: f64) -> Result<Vec<Vec<f64>>> {
+        if !(step.is_finite() && step > 0.0) {
+            return Err(Error::OutOfDomain {
+                field: "history step",
+                value: step,
+                expected: "finite and > 0 rad",
+            });
+        }
+        let mut sweeps = Vec::with_capacity(self.burns.len());
+        let mut state = self.initial_state;
+        let mut t = 0.0;
+        let mut count = 1.0 + self.burns.len() as f64;
+        for burn in &self.burns {
+            let from = state.to_nonsingular(self.mu)?;
+            let dt = burn.t - t;
+            let sweep = dt * from.mean_motion(self.mu) / step;
+            count += crate::math::floor(sweep);
+            sweeps.push((dt, sweep));
+            state = burn.state_after();
+            t = burn.t;
+        }
+        if count > MAX_HISTORY_SAMPLES as f64 {
+            return Err(Error::OutOfDomain {
+                field: "history step",
+                value: step,
+                expected: "large enough for at most 1e7 samples",
+            });
+        }
+        Ok(sweeps
+            .into_iter()
+            .map(|(dt, sweep)| {
+                let steps = sweep as usize;
+                (1..=steps)
+                    .map(|k| dt * k as f64 / (steps + 1) as f64)
+                    .collect()
+            })
+            .collect())
     }
 }
