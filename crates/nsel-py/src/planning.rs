@@ -119,7 +119,7 @@ fn with_spacecraft(base: Spacecraft, given: Option<&PySpacecraft>) -> PyResult<S
 /// paper's examples (`Scenario.paper_example`), or from arrays:
 ///
 /// Scenario(initial, target, burn_spacing_deg, revolutions, mu=MU_EARTH, strategy="feedback",
-/// name=None)
+/// name=None, ..., dynamics=None, spacecraft=None)
 ///
 /// Parameters
 /// ----------
@@ -145,6 +145,13 @@ fn with_spacecraft(base: Spacecraft, given: Option<&PySpacecraft>) -> PyResult<S
 /// mass_kg, isp_s : float or None, optional
 ///     The spacecraft's mass at the start [kg] and its thrusters' specific impulse [s]: needed by
 ///     `Plan.to_opm` (MAN_DELTA_MASS).
+/// dynamics : Dynamics or None, optional
+///     The model the plan is flown through (None: two-body with `mu`). "perturbed" needs the
+///     epoch, mu = MU_EARTH and, with SRP, the spacecraft's mass, area and Cr; the planner stays
+///     two-body, the burns are executed (and the history and OEM sampled) through the model.
+/// spacecraft : Spacecraft or None, optional
+///     Mass, area facing the Sun and Cr for solar radiation pressure (a mass given both here and
+///     as `mass_kg` must agree).
 ///
 /// Raises
 /// ------
@@ -780,6 +787,11 @@ impl PyPlan {
 ///     The epoch of the start with its time scale, for `Plan.to_opm` and `Plan.to_oem`.
 /// mass_kg, isp_s : float or None, optional
 ///     Mass at the start [kg] and specific impulse [s], for `Plan.to_opm`.
+/// dynamics : Dynamics or None, optional
+///     The model the plan is flown through, as `nsel plan` flies a scenario's `[dynamics]`
+///     (None: two-body); "perturbed" needs `epoch`.
+/// spacecraft : Spacecraft or None, optional
+///     Mass, area and Cr for solar radiation pressure.
 ///
 /// Returns
 /// -------

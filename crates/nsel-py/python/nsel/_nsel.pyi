@@ -148,6 +148,8 @@ class Scenario:
         epoch: str | None = None,
         mass_kg: float | None = None,
         isp_s: float | None = None,
+        dynamics: Dynamics | None = None,
+        spacecraft: Spacecraft | None = None,
     ) -> Scenario: ...
     @staticmethod
     def from_file(path: str | PathLike[str]) -> Scenario: ...
@@ -257,6 +259,8 @@ def plan(
     epoch: str | None = None,
     mass_kg: float | None = None,
     isp_s: float | None = None,
+    dynamics: Dynamics | None = None,
+    spacecraft: Spacecraft | None = None,
 ) -> Plan: ...
 
 # CCSDS messages.
