@@ -70,5 +70,9 @@ def test_perturbed_plan_needs_what_the_model_needs() -> None:
     with pytest.raises(nsel.InvalidInputError, match="disagree"):
         nsel.plan(INITIAL, TARGET, 30.0, 1, epoch=EPOCH, mass_kg=1000.0, spacecraft=SPACECRAFT)
     # Without SRP the spacecraft is not needed; two-body needs no epoch.
-    assert nsel.plan(INITIAL, TARGET, 30.0, 1, epoch=EPOCH, dynamics=nsel.Dynamics(srp=False)).converged
-    assert nsel.plan(INITIAL, TARGET, 30.0, 1, dynamics=nsel.Dynamics(model="two-body")).converged
+    no_srp = nsel.plan(INITIAL, TARGET, 30.0, 1, epoch=EPOCH, dynamics=nsel.Dynamics(srp=False))
+    assert no_srp.to_dict()["dynamics"] == "perturbed" and len(no_srp.burn_time) == 12
+    kepler = nsel.plan(INITIAL, TARGET, 30.0, 1, dynamics=nsel.Dynamics(model="two-body"))
+    assert kepler.to_dict()["dynamics"] == "two-body"
+    # The same burns as no dynamics at all, bit for bit.
+    assert np.array_equal(kepler.dv_rtn, nsel.plan(INITIAL, TARGET, 30.0, 1).dv_rtn)

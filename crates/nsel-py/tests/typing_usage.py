@@ -128,6 +128,16 @@ def drift() -> float:
     two_body: nsel.Trajectory = nsel.propagate(r, v, "2027-01-01T00:00:00 UTC", 600.0)
     assert len(traj) == 7 and len(epochs) == 7 and gravity == (4, 4) and mass == 3000.0
     assert traj.model == "perturbed" and two_body.model == "two-body" and traj.mu > 0
+    flown: nsel.Plan = nsel.plan(
+        [42164.17e3, 0.0, 0.0, 0.0, 0.0, 0.0],
+        [42165.17e3, 0.0, 0.0, 0.0, 0.0],
+        90.0,
+        1,
+        epoch="2027-01-01T00:00:00 UTC",
+        dynamics=dynamics,
+        spacecraft=spacecraft,
+    )
+    assert flown.to_dict()["dynamics"] == "perturbed"
     return float(t[-1] + rs[0, 0] + lon[0] + elements[0, 0] + traj.mean_longitude_drift_deg_day)
 
 

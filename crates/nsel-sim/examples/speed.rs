@@ -26,7 +26,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let p = Perturbed::from_selection(&sel, eo)?;
     let radius = (MU_EARTH / EARTH_ROTATION_RATE.powi(2)).cbrt();
     let s0 = eo.earth_fixed_equatorial_state(T0, 19.2_f64.to_radians(), radius);
-    let runs = 10;
+    // Runs: the first argument (default 10).
+    let runs = std::env::args()
+        .nth(1)
+        .and_then(|a| a.parse().ok())
+        .unwrap_or(10);
     let mut best = f64::INFINITY;
     let mut n = 0;
     for _ in 0..runs {
