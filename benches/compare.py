@@ -13,6 +13,13 @@ careful user would pose it; times include building the problem from B and de. It
 over repeats, the ratio to nsel (structured), the cost and the constraint residual, so that speed is
 never bought with a wrong answer.
 
+A second table times whole one-orbit PLANS of Example 3 (N = 72, one revolution, exact two-body
+execution): ``nsel.plan`` with feedback and with shooting, beside Basilisk's ``spacecraftReconfig``
+(a closed-form three-burn relative-orbit controller) planning the same pair of orbits, timed three
+ways: the module's own call (Reset + UpdateState, where it schedules its burns), one step of an
+existing Basilisk simulation, and a simulation built for the call. Basilisk (``bsk`` on PyPI) is
+optional: without it the script says so and skips those rows.
+
 Run with the project's venv after ``pip install './crates/nsel-py[bench]'``:
 
     .venv/bin/python benches/compare.py [--repeats 21]
@@ -120,33 +127,150 @@ def solve_slsqp(b: np.ndarray, de: np.ndarray) -> np.ndarray:
     return np.asarray(res.x).reshape(n, 3)
 
 
+def median_time(run: Callable[[], object], repeats: int) -> float:
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        run()
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times)
+
+
+EXAMPLE3_INITIAL = [42164e3, 0.2, 10 * DEG, 0.0, 0.0, 0.0]
+EXAMPLE3_TARGET = [42164.1e3, 0.21, 10.1 * DEG, 0.1 * DEG, 0.1 * DEG]
+
+
+def basilisk_planners() -> list[tuple[str, Callable[[], object]]] | str:
+    """spacecraftReconfig set up on Example 3's orbits (deputy = initial, chief = target), or why not."""
+    try:
+        from Basilisk.architecture import messaging
+        from Basilisk.fswAlgorithms import spacecraftReconfig
+        from Basilisk.utilities import SimulationBaseClass, fswSetupThrusters, macros, orbitalMotion
+    except ImportError:
+        return "Basilisk not installed (pip install bsk): its rows are skipped"
+    mu = nsel.MU_EARTH
+
+    def nav(a: float, e: float, i: float, raan: float, argp: float) -> object:
+        oe = orbitalMotion.ClassicElements()
+        oe.a, oe.e, oe.i, oe.Omega, oe.omega, oe.f = a, e, i, raan, argp, 0.0
+        r, v = orbitalMotion.elem2rv(mu, oe)
+        payload = messaging.NavTransMsgPayload()
+        payload.r_BN_N, payload.v_BN_N = r, v
+        return messaging.NavTransMsg().write(payload)
+
+    module = spacecraftReconfig.spacecraftReconfig()
+    module.mu = mu
+    module.attControlTime = 0.0
+    module.targetClassicOED = [0.0] * 6
+    messages = [nav(*EXAMPLE3_TARGET), nav(*EXAMPLE3_INITIAL[:5])]  # kept alive with the module
+    module.chiefTransInMsg.subscribeTo(messages[0])
+    module.deputyTransInMsg.subscribeTo(messages[1])
+    vehicle = messaging.VehicleConfigMsgPayload()
+    vehicle.massSC = 3000.0
+    messages.append(messaging.VehicleConfigMsg().write(vehicle))
+    module.vehicleConfigInMsg.subscribeTo(messages[-1])
+    fswSetupThrusters.clearSetup()
+    fswSetupThrusters.create([0.0, 0.0, 0.0], [1.0, 0.0, 0.0], 22.6)
+    messages.append(fswSetupThrusters.writeConfigMessage())
+    module.thrustConfigInMsg.subscribeTo(messages[-1])
+    module.SelfInit()
+
+    def direct() -> object:  # Reset clears the schedule, so UpdateState plans the three burns again
+        module.Reset(0)
+        module.UpdateState(0)
+        return messages
+
+    step = macros.sec2nano(0.1)
+    sim = SimulationBaseClass.SimBaseClass()
+    sim.CreateNewProcess("planning").addTask(sim.CreateNewTask("reconfig", step))
+    sim.AddModelToTask("reconfig", module)
+    sim.InitializeSimulation()
+    clock = [0]
+
+    def one_step() -> object:
+        module.Reset(0)
+        clock[0] += step
+        sim.ConfigureStopTime(clock[0])
+        sim.ExecuteSimulation()
+        return sim
+
+    def fresh_simulation() -> object:
+        fresh = SimulationBaseClass.SimBaseClass()
+        fresh.CreateNewProcess("planning").addTask(fresh.CreateNewTask("reconfig", step))
+        fresh.AddModelToTask("reconfig", module)
+        fresh.InitializeSimulation()
+        fresh.ConfigureStopTime(step)
+        fresh.ExecuteSimulation()
+        return fresh
+
+    return [
+        ("basilisk reconfig (direct)", direct),
+        ("basilisk reconfig (sim step)", one_step),
+        ("basilisk reconfig (new sim)", fresh_simulation),
+    ]
+
+
+def compare_plans(repeats: int) -> None:
+    """One-orbit plans of Example 3, N = 72, in this process: nsel against Basilisk."""
+    print("\nExample 3, one-orbit PLAN (N = 72, exact execution), through Python")
+    print(f"{'method':<30} {'median (us)':>12} {'x nsel fb':>10} {'total dv (m/s)':>16}")
+    rows: list[tuple[str, Callable[[], object], int]] = [
+        (
+            f"nsel.plan {strategy}",
+            lambda strategy=strategy: nsel.plan(
+                EXAMPLE3_INITIAL, EXAMPLE3_TARGET, burn_spacing_deg=5.0, revolutions=1, strategy=strategy
+            ),
+            repeats * 10,
+        )
+        for strategy in ("feedback", "shooting")
+    ]
+    basilisk = basilisk_planners()
+    if isinstance(basilisk, str):
+        print(f"  ({basilisk})")
+    else:
+        rows += [(name, run, repeats * (1 if "new sim" in name else 10)) for name, run in basilisk]
+    reference = None
+    for name, run, count in rows:
+        median = median_time(run, count)
+        reference = reference or median
+        result = run()
+        dv = f"{result.total_dv:>16.6f}" if isinstance(result, nsel.Plan) else f"{'(closed form)':>16}"
+        print(f"{name:<30} {median * 1e6:>12.1f} {median / reference:>10.2f} {dv}")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=21)
+    parser.add_argument(
+        "--only", choices=("solve", "plan", "all"), default="all", help="the SOCP table, the plan table, or both"
+    )
     args = parser.parse_args()
+    print(f"machine: {platform.processor() or platform.machine()}, python {platform.python_version()}")
+    if args.only != "plan":
+        compare_solvers(args.repeats)
+    if args.only != "solve":
+        compare_plans(args.repeats)
+
+
+def compare_solvers(repeats: int) -> None:
+    """The SOCP of Example 3's first orbit from B, at N = 72 and 360, by every method."""
     methods: list[tuple[str, Callable[[np.ndarray, np.ndarray], np.ndarray], int]] = [
-        ("nsel structured (Python)", solve_nsel("structured"), args.repeats),
-        ("nsel clarabel (Python)", solve_nsel("clarabel"), args.repeats),
-        ("clarabel-py (numpy)", solve_clarabel_py, args.repeats),
-        ("cvxpy + clarabel", solve_cvxpy, max(3, args.repeats // 3)),
+        ("nsel structured (Python)", solve_nsel("structured"), repeats),
+        ("nsel clarabel (Python)", solve_nsel("clarabel"), repeats),
+        ("clarabel-py (numpy)", solve_clarabel_py, repeats),
+        ("cvxpy + clarabel", solve_cvxpy, max(3, repeats // 3)),
         ("scipy SLSQP", solve_slsqp, 3),
     ]
-    print(f"machine: {platform.processor() or platform.machine()}, python {platform.python_version()}")
     for spacing in (5.0, 1.0):
         b, de = first_orbit(spacing)
         n = b.shape[1] // 3
         print(f"\nExample 3, first orbit, N = {n}")
         print(f"{'method':<28} {'median (ms)':>12} {'x nsel':>8} {'cost (m/s)':>16} {'residual':>10}")
         reference = None
-        for name, run, repeats in methods:
-            times = []
-            for _ in range(repeats):
-                t0 = time.perf_counter()
-                dv = run(b, de)
-                times.append(time.perf_counter() - t0)
-            median = statistics.median(times)
-            if reference is None:
-                reference = median
+        for name, run, count in methods:
+            median = median_time(lambda: run(b, de), count)
+            reference = reference or median
+            dv = run(b, de)
             total = float(np.linalg.norm(dv, axis=1).sum())
             print(f"{name:<28} {median * 1e3:>12.3f} {median / reference:>8.1f} {total:>16.10f} {residual(b, de, dv):>10.1e}")
 
