@@ -555,6 +555,34 @@ fn hostile_inputs_are_rejected_precisely() {
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
 }
 
+/// Issue 12: a plan flown through the perturbed model writes its OEM and plots from the flown
+/// trajectory (the coasts re-flown through nsel-sim), not from a Kepler resampling.
+#[test]
+fn perturbed_plan_oem_and_plots_are_the_flown_trajectory() {
+    let file = repo().join("examples/scenarios/geo-drift-30e.toml");
+    let f = file.to_str().unwrap();
+    let created = ["--creation-date", "2027-01-02T00:00:00 UTC"];
+    let o = nsel(
+        &[
+            &["plan", f, "--format", "oem", "--step-s", "1800"][..],
+            &created,
+        ]
+        .concat(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let oem = stdout(&o);
+    assert!(oem.contains("executed perturbed trajectory"), "{oem}");
+    assert!(oem.matches("META_START").count() >= 2);
+    let dir = scratch("perturbed-plots");
+    let o = nsel(&["plan", f, "--plot", dir.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        std::fs::read_to_string(dir.join("errors.svg"))
+            .unwrap()
+            .contains("<svg")
+    );
+}
+
 /// Issue 11: OPM and OEM output, and the usage errors when the scenario lacks what they need.
 #[test]
 fn opm_and_oem_formats() {
