@@ -65,31 +65,7 @@ impl Scenario {
     /// # Errors
     /// [`ScenarioError`] naming the file, the key and the problem.
     pub fn from_path(path: &Path) -> Result<Self, ScenarioError> {
-        let io = |e: std::io::Error| ScenarioError::Io {
-            path: path.to_path_buf(),
-            message: e.to_string(),
-            not_found: e.kind() == std::io::ErrorKind::NotFound,
-        };
-        let file = std::fs::File::open(path).map_err(io)?;
-        let mut bytes = Vec::new();
-        file.take(MAX_SCENARIO_BYTES + 1)
-            .read_to_end(&mut bytes)
-            .map_err(io)?;
-        if bytes.len() as u64 > MAX_SCENARIO_BYTES {
-            return Err(ScenarioError::Syntax {
-                path: path.to_path_buf(),
-                message: format!(
-                    "the file is larger than {MAX_SCENARIO_BYTES} bytes, the limit for a scenario"
-                ),
-            });
-        }
-        let text = String::from_utf8(bytes).map_err(|e| ScenarioError::Syntax {
-            path: path.to_path_buf(),
-            message: format!("not UTF-8 text: {e}"),
-        })?;
-        let json = path
-            .extension()
-            .is_some_and(|x| x.eq_ignore_ascii_case("json"));
+        let (text, json) = read_scenario_text(path)?;
         Self::parse(&text, json, path)
     }
 
@@ -185,6 +161,40 @@ impl Scenario {
             }
         }
     }
+}
+
+/// The text of a scenario file (at most [`MAX_SCENARIO_BYTES`]) and whether it is JSON (a name
+/// ending in `.json`) rather than TOML.
+///
+/// # Errors
+/// [`ScenarioError::Io`] or [`ScenarioError::Syntax`] naming the file.
+pub(crate) fn read_scenario_text(path: &Path) -> Result<(String, bool), ScenarioError> {
+    let io = |e: std::io::Error| ScenarioError::Io {
+        path: path.to_path_buf(),
+        message: e.to_string(),
+        not_found: e.kind() == std::io::ErrorKind::NotFound,
+    };
+    let file = std::fs::File::open(path).map_err(io)?;
+    let mut bytes = Vec::new();
+    file.take(MAX_SCENARIO_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(io)?;
+    if bytes.len() as u64 > MAX_SCENARIO_BYTES {
+        return Err(ScenarioError::Syntax {
+            path: path.to_path_buf(),
+            message: format!(
+                "the file is larger than {MAX_SCENARIO_BYTES} bytes, the limit for a scenario"
+            ),
+        });
+    }
+    let text = String::from_utf8(bytes).map_err(|e| ScenarioError::Syntax {
+        path: path.to_path_buf(),
+        message: format!("not UTF-8 text: {e}"),
+    })?;
+    let json = path
+        .extension()
+        .is_some_and(|x| x.eq_ignore_ascii_case("json"));
+    Ok((text, json))
 }
 
 /// The scenario key that a planner-settings error is about, as `table.key`.

@@ -60,19 +60,13 @@ pub struct StationScenario {
 }
 
 impl StationScenario {
-    /// Reads a station-keeping scenario file (TOML, or JSON if the name ends in `.json`).
+    /// Reads a station-keeping scenario file (TOML, or JSON if the name ends in `.json`; at most
+    /// [`crate::MAX_SCENARIO_BYTES`]).
     ///
     /// # Errors
     /// [`ScenarioError`] naming the file, the key and the problem.
     pub fn from_path(path: &Path) -> Result<Self, ScenarioError> {
-        let text = std::fs::read_to_string(path).map_err(|e| ScenarioError::Io {
-            path: path.to_path_buf(),
-            message: e.to_string(),
-            not_found: e.kind() == std::io::ErrorKind::NotFound,
-        })?;
-        let json = path
-            .extension()
-            .is_some_and(|x| x.eq_ignore_ascii_case("json"));
+        let (text, json) = crate::scenario::read_scenario_text(path)?;
         Self::parse(&text, json, path)
     }
 
