@@ -98,7 +98,7 @@ pub fn plan_table(scenario: &Scenario, plan: &Plan) -> Result<String> {
         );
     }
     let e = plan.final_error()?;
-    let _ = writeln!(
+    let _ = write!(
         s,
         "\nfinal error (achieved - target): a {:.3e} m, e {:.3e}, i {:.3e} deg, raan {:.3e} deg, argp {:.3e} deg",
         e.a,
@@ -107,6 +107,10 @@ pub fn plan_table(scenario: &Scenario, plan: &Plan) -> Result<String> {
         e.raan.to_degrees(),
         e.argp.to_degrees()
     );
+    if let Some(phase) = plan.final_phase_error()? {
+        let _ = write!(s, ", lambda {:.3e} deg", phase.to_degrees());
+    }
+    s.push('\n');
     let tol = &plan.tolerance;
     if plan.converged() {
         let _ = writeln!(

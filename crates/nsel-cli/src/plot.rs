@@ -166,13 +166,31 @@ fn errors_figure(name: &str, plan: &Plan, history_step: f64) -> Result<String, S
         points: errors.iter().map(|(t, e)| (*t, pick(e))).collect(),
         mark: Mark::Line,
     };
-    let panels = [
+    let mut panels = vec![
         series("a error (m)", |e| e.a),
         series("e error", |e| e.e),
         series("i error (deg)", |e| e.i.to_degrees()),
         series("raan error (deg)", |e| e.raan.to_degrees()),
         series("argp error (deg)", |e| e.argp.to_degrees()),
     ];
+    // With a phase target, the mean-longitude error against the virtual target along the flight.
+    if plan.target.mean_longitude().is_some() {
+        let points = history
+            .iter()
+            .filter_map(|h| {
+                let phase = plan
+                    .target
+                    .phase_error(&h.nonsingular, h.t, plan.mu)
+                    .ok()??;
+                Some((h.t / 3600.0, phase.to_degrees()))
+            })
+            .collect();
+        panels.push(Panel {
+            y_label: "lambda error (deg)".to_string(),
+            points,
+            mark: Mark::Line,
+        });
+    }
     Ok(figure(
         &format!("{name}: classical element errors (achieved - target)"),
         "time (h)",

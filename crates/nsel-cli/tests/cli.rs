@@ -737,3 +737,31 @@ fn propagate_bad_arguments_are_usage_errors() {
         stderr(&o)
     );
 }
+
+/// The GEO relocation example (issue 13): a phase target from `[change] dlambda_deg`; the JSON and
+/// the table report the final mean-longitude error, and the cost is within 1% of the two-burn
+/// drift formula 2 a |dlambda| / (3 T).
+#[test]
+fn geo_relocation_reports_the_phase_error() {
+    let file = repo().join("examples/scenarios/geo-relocation.toml");
+    let o = nsel(&["plan", file.to_str().unwrap(), "--format", "json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let lambda_deg = v["final_error"]["lambda_deg"].as_f64().unwrap();
+    assert!(lambda_deg.abs() < 1e-6, "{lambda_deg}");
+    assert!(v["final_error_nonsingular"]["lambda"].as_f64().is_some());
+    let total = v["total_dv_m_s"].as_f64().unwrap();
+    let t = v["burns"].as_array().unwrap().last().unwrap()["t_s"]
+        .as_f64()
+        .unwrap();
+    let formula = 2.0 * 42_164.0e3 * 10f64.to_radians() / (3.0 * t);
+    assert!(total <= 1.01 * formula, "{total} vs {formula}");
+    let o = nsel(&["plan", file.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains(", lambda "), "{}", stdout(&o));
+    // A phase-free plan has no lambda_deg.
+    let file = repo().join("examples/scenarios/example2-circularize.toml");
+    let o = nsel(&["plan", file.to_str().unwrap(), "--format", "json"]);
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert!(v["final_error"].get("lambda_deg").is_none());
+}

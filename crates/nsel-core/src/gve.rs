@@ -9,7 +9,7 @@ use nalgebra::{Matrix6x3, Vector6};
 
 use crate::elements::{NonsingularElements, OrbitPoint, validate_mu};
 use crate::frames::{FrameVector, Hill};
-use crate::math::require_finite_result;
+use crate::math::{atan2, cos, hypot, require_finite_result, sin, sqrt};
 use crate::{Error, Result};
 
 /// The 6x3 matrix G(e) of Eqs (56)-(61): `de/dt = G a_d + (0, 0, 0, 0, 0, h/r^2)`, with the
@@ -98,4 +98,46 @@ pub fn impulse_element_change(
     let de = gve_matrix(n, mu)? * v;
     require_finite_result("the element change", de.iter())?;
     Ok(de)
+}
+
+/// The impulsive change of the mean longitude `l = M + varpi` per unit impulse, rad per m/s, in
+/// the local (radial, in-track, cross-track) frame: the chain rule of `l(xi, eta, lambda)` through
+/// the xi, eta and lambda rows of Eqs (63), (64) and (67) (the impulse moves lambda only through
+/// the cross-track lever of Eq 61). The partials, with `e cos f = eta cos(lambda) + xi sin(lambda)`,
+/// `beta = sqrt(1 - e^2)` and `D = 1 + e cos f`, are `dl/dlambda = dM/df = beta^3 / D^2` and
+/// `dl/de = dM/de = -sin f (2 + e cos f) beta / D^2` at fixed f (Battin, *An Introduction to the
+/// Mathematics and Methods of Astrodynamics*, 1999, Sec 10.3), and `dl/dvarpi = 1 - dM/df`, written
+/// without the 1/e of the polar form so that it is regular at e = 0. Checked against finite
+/// differences of exact impulses (`tests/phase.rs`).
+///
+/// # Errors
+/// Invalid elements or `mu`.
+pub fn mean_longitude_row(n: &NonsingularElements, mu: f64) -> Result<[f64; 3]> {
+    n.validate()?;
+    validate_mu(mu)?;
+    let row = mean_longitude_row_unchecked(n, mu);
+    require_finite_result("the mean-longitude row", row.iter())?;
+    Ok(row)
+}
+
+/// [`mean_longitude_row`] for validated input; also used to fill the phase row of B.
+pub(crate) fn mean_longitude_row_unchecked(n: &NonsingularElements, mu: f64) -> [f64; 3] {
+    let e = hypot(n.xi, n.eta);
+    let varpi = atan2(n.xi, n.eta);
+    let (sw, cw) = (sin(varpi), cos(varpi));
+    let f = n.lambda - varpi;
+    let (sf, cf) = (sin(f), cos(f));
+    let e2 = e * e;
+    let beta = sqrt(1.0 - e2);
+    let d = 1.0 + e * cf;
+    let d2 = d * d;
+    // dM/df, dM/de at fixed f, and (1 - dM/df) / e without the cancellation near e = 0:
+    // D^2 - beta^3 = 2 e cos f + e^2 cos^2 f + e^2 (1 + beta + beta^2) / (1 + beta).
+    let m_f = beta * beta * beta / d2;
+    let m_e = -sf * (2.0 + e * cf) * beta / d2;
+    let w = (2.0 * cf + e * cf * cf + e * (1.0 + beta + beta * beta) / (1.0 + beta)) / d2;
+    let l_xi = sw * m_e + cw * w;
+    let l_eta = cw * m_e - sw * w;
+    let g = gve_matrix_unchecked(n, mu);
+    core::array::from_fn(|k| l_xi * g[(1, k)] + l_eta * g[(2, k)] + m_f * g[(5, k)])
 }

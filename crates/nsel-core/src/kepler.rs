@@ -89,6 +89,22 @@ fn mean_anomaly(n: &NonsingularElements, e: f64, varpi: f64) -> f64 {
     ecc - e * sin(ecc)
 }
 
+/// Mean longitude `l = M + varpi` (varpi = argp + raan), rad, continued from the true longitude:
+/// `l = lambda + (M - f)` with f and M on the same revolution, so l is unwrapped wherever lambda is
+/// (Vallado, *Fundamentals of Astrodynamics*, 4th ed., Sec 2.4.2; Kepler's equation as in
+/// [`eccentric_anomaly`]). In two-body motion it grows at the mean motion: `l(t) = l(0) + n t`.
+///
+/// # Errors
+/// Invalid elements.
+pub fn mean_longitude(n: &NonsingularElements) -> Result<f64> {
+    n.validate()?;
+    let (e, varpi) = (hypot(n.xi, n.eta), atan2(n.xi, n.eta));
+    let f = wrap_pi(n.lambda - varpi);
+    let l = n.lambda + (mean_anomaly(n, e, varpi) - f);
+    require_finite_result("the mean longitude", &[l])?;
+    Ok(l)
+}
+
 fn validate_e(e: f64) -> Result<()> {
     require_finite("e", e)?;
     if !(0.0..1.0).contains(&e) {

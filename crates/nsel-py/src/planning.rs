@@ -91,6 +91,28 @@ fn state_out<'py>(py: Python<'py>, s: &CartesianState) -> StateArrays<'py> {
     )
 }
 
+/// The target with its phase: the true longitude `lambda0` at the start (a sixth target entry,
+/// rad), or `dlambda` (rad), the target's mean longitude minus the initial orbit's at the start.
+fn phased(
+    target: TargetElements,
+    lambda0: Option<f64>,
+    dlambda: Option<f64>,
+    initial: &nsel_core::ClassicalElements,
+) -> PyResult<TargetElements> {
+    match (lambda0, dlambda) {
+        (Some(_), Some(_)) => Err(invalid_input(
+            "give the phase as a sixth target entry or as dlambda, not both",
+        )),
+        (None, None) => Ok(target),
+        (Some(lambda0), None) => target.with_true_longitude(lambda0).py_context("target"),
+        (None, Some(dlambda)) => initial
+            .to_nonsingular()
+            .and_then(|n| nsel_core::kepler::mean_longitude(&n))
+            .and_then(|l0| target.with_mean_longitude(l0 + dlambda))
+            .py_context("dlambda"),
+    }
+}
+
 /// A correction problem: initial state, target, burn spacing, revolutions, strategy and mu, in SI
 /// units. Made from a scenario file (`Scenario.from_file`, the command line's format), one of the
 /// paper's examples (`Scenario.paper_example`), or from arrays:
@@ -103,8 +125,10 @@ fn state_out<'py>(py: Python<'py>, s: &CartesianState) -> StateArrays<'py> {
 /// initial : array_like, (6,)
 ///     Initial osculating classical elements (a [m], e, i [rad], raan [rad], argp [rad], f [rad]).
 /// target : array_like, (5,) or (6,)
-///     Target classical elements (a [m], e, i [rad], raan [rad], argp [rad]); a sixth entry (f) is
-///     ignored, since lambda is not controlled.
+///     Target classical elements (a [m], e, i [rad], raan [rad], argp [rad]). A sixth entry is the
+///     target's true longitude at the start [rad]: the target is then a virtual satellite on its
+///     own Kepler orbit, and the plan also matches its mean longitude at the end of the horizon
+///     (one SOCP over every revolution). With five entries the phase is free.
 /// burn_spacing_deg : float
 ///     True-longitude step between burns, deg; must divide 360.
 /// revolutions : int
@@ -122,6 +146,9 @@ fn state_out<'py>(py: Python<'py>, s: &CartesianState) -> StateArrays<'py> {
 /// mass_kg, isp_s : float or None, optional
 ///     The spacecraft's mass at the start [kg] and its thrusters' specific impulse [s]: needed by
 ///     `Plan.to_opm` (MAN_DELTA_MASS).
+/// dlambda : float or None, optional
+///     The phase as a change [rad]: the target's mean longitude minus the initial orbit's at the
+///     start (a relocation by dlambda when a is unchanged). Not with a six-entry target.
 ///
 /// Raises
 /// ------
@@ -160,7 +187,7 @@ impl PyScenario {
 #[pymethods]
 impl PyScenario {
     #[new]
-    #[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback", solver = "structured", name = None, epoch = None, mass_kg = None, isp_s = None))]
+    #[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback", solver = "structured", name = None, epoch = None, mass_kg = None, isp_s = None, dlambda = None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         initial: &Bound<'_, PyAny>,
@@ -174,6 +201,7 @@ impl PyScenario {
         epoch: Option<&str>,
         mass_kg: Option<f64>,
         isp_s: Option<f64>,
+        dlambda: Option<f64>,
     ) -> PyResult<Self> {
         let epoch = epoch
             .map(|text| Epoch::parse(text).map_err(|e| invalid_input(format!("epoch: {e}"))))
@@ -200,8 +228,12 @@ impl PyScenario {
             .and_then(|s| s.to_nonsingular(mu))
             .py_context("initial")?;
         let t = vector_of(target, "target", &[5, 6])?;
-        let target =
-            TargetElements::from_classical(t[0], t[1], t[2], t[3], t[4]).py_context("target")?;
+        let target = phased(
+            TargetElements::from_classical(t[0], t[1], t[2], t[3], t[4]).py_context("target")?,
+            t.get(5).copied(),
+            dlambda,
+            &initial,
+        )?;
         Ok(Self {
             inner: Scenario {
                 name,
@@ -542,15 +574,16 @@ impl PyPlan {
     }
 
     /// Final classical errors, achieved - target, as in the JSON report: keys a_m, e, i_deg,
-    /// raan_deg, argp_deg. An angle the target leaves undefined is 0 (argp for e = 0, raan for
-    /// i = 0).
+    /// raan_deg, argp_deg, and lambda_deg (the mean-longitude error at the end of the horizon,
+    /// wrapped to (-180, 180]) when the phase is targeted. An angle the target leaves undefined is 0
+    /// (argp for e = 0, raan for i = 0).
     #[getter]
     fn final_error<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         self.to_dict(py)?.get_item("final_error")
     }
 
     /// Final nonsingular errors, achieved - target, as in the JSON report: keys a_m, xi, eta,
-    /// zeta, psi.
+    /// zeta, psi, and lambda [rad] when the phase is targeted.
     #[getter]
     fn final_error_nonsingular<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         self.to_dict(py)?.get_item("final_error_nonsingular")
@@ -601,6 +634,31 @@ impl PyPlan {
         Ok(matrix_out(py, h.len(), 6, |i, j| {
             h[i].nonsingular.to_array()[j]
         }))
+    }
+
+    /// Mean-longitude (phase) error along the trajectory, achieved - target (the virtual
+    /// target's mean longitude at each sample's time), rad, wrapped to (-pi, pi], (n,); None when
+    /// the phase is free.
+    #[getter]
+    fn history_phase_error<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<Option<Bound<'py, PyArray1<f64>>>> {
+        if self.plan.target.mean_longitude().is_none() {
+            return Ok(None);
+        }
+        let target = &self.plan.target;
+        let phase = self
+            .history(py)?
+            .iter()
+            .map(|h| {
+                target
+                    .phase_error(&h.nonsingular, h.t, self.plan.mu)
+                    .map(|p| p.unwrap_or(0.0))
+            })
+            .collect::<nsel_core::Result<Vec<f64>>>()
+            .py()?;
+        Ok(Some(vec_out(py, phase)))
     }
 
     /// Classical element errors along the trajectory, achieved - target (a [m], e, i, raan,
@@ -731,7 +789,8 @@ impl PyPlan {
 /// initial : array_like, (6,)
 ///     Initial osculating classical elements (a [m], e, i [rad], raan [rad], argp [rad], f [rad]).
 /// target : array_like, (5,) or (6,)
-///     Target classical elements (a [m], e, i [rad], raan [rad], argp [rad]); f is ignored.
+///     Target classical elements (a [m], e, i [rad], raan [rad], argp [rad]), and optionally the
+///     target's true longitude at the start [rad] (see `Scenario`).
 /// burn_spacing_deg : float
 ///     True-longitude step between burns, deg; must divide 360.
 /// revolutions : int
@@ -744,6 +803,8 @@ impl PyPlan {
 ///     The epoch of the start with its time scale, for `Plan.to_opm` and `Plan.to_oem`.
 /// mass_kg, isp_s : float or None, optional
 ///     Mass at the start [kg] and specific impulse [s], for `Plan.to_opm`.
+/// dlambda : float or None, optional
+///     The target's mean longitude minus the initial orbit's at the start [rad] (see `Scenario`).
 ///
 /// Returns
 /// -------
@@ -759,7 +820,7 @@ impl PyPlan {
 /// SolverError
 ///     The conic solver failed; ShootingError if shooting did not converge.
 #[pyfunction]
-#[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback", solver = "structured", epoch = None, mass_kg = None, isp_s = None))]
+#[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback", solver = "structured", epoch = None, mass_kg = None, isp_s = None, dlambda = None))]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn plan(
     py: Python<'_>,
@@ -773,6 +834,7 @@ pub(crate) fn plan(
     epoch: Option<&str>,
     mass_kg: Option<f64>,
     isp_s: Option<f64>,
+    dlambda: Option<f64>,
 ) -> PyResult<PyPlan> {
     PyScenario::new(
         initial,
@@ -786,6 +848,7 @@ pub(crate) fn plan(
         epoch,
         mass_kg,
         isp_s,
+        dlambda,
     )?
     .run(py)
 }

@@ -129,9 +129,8 @@ def test_plan_from_arrays_agrees_with_the_cli(k: int) -> None:
     report = p.to_dict()
     assert report["name"] is None and p.scenario.name is None
     assert_matches_cli(report, cli_json(EXAMPLE_FILES[k]))
-    # A six-element target (f ignored) is the same target.
-    with_f = nsel.plan(initial, [*target, 1.234], spacing_deg, revolutions, mu=FILE_MU, strategy="feedback")
-    assert with_f.to_json() == p.to_json()
+    # A five-element target leaves the phase free (a sixth entry targets it: see test_phase.py).
+    assert "lambda_deg" not in p.final_error and "lambda" not in p.final_error_nonsingular
 
 
 @pytest.mark.parametrize("k", EXAMPLES)

@@ -65,6 +65,8 @@ pub(crate) struct TargetTable {
     pub eta: Option<f64>,
     pub zeta: Option<f64>,
     pub psi: Option<f64>,
+    pub lambda_deg: Option<f64>,
+    pub mean_longitude_deg: Option<f64>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -75,6 +77,7 @@ pub(crate) struct ChangeTable {
     pub di_deg: Option<f64>,
     pub draan_deg: Option<f64>,
     pub dargp_deg: Option<f64>,
+    pub dlambda_deg: Option<f64>,
 }
 
 #[derive(Debug, Deserialize)]

@@ -122,6 +122,10 @@ pub struct FinalErrorJson {
     pub raan_deg: f64,
     /// deg
     pub argp_deg: f64,
+    /// Mean-longitude (phase) error at the end of the horizon, achieved minus target, deg, wrapped
+    /// to (-180, 180]; absent when the phase is free.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lambda_deg: Option<f64>,
 }
 
 /// Final nonsingular errors.
@@ -137,6 +141,9 @@ pub struct NonsingularErrorJson {
     pub zeta: f64,
     /// psi
     pub psi: f64,
+    /// Mean-longitude error, rad (see [`FinalErrorJson::lambda_deg`]); absent when the phase is free.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lambda: Option<f64>,
 }
 
 /// An inertial state.
@@ -174,6 +181,7 @@ pub struct HistoryJson {
 pub fn plan_report(scenario: &Scenario, plan: &Plan) -> nsel_core::Result<PlanReport> {
     let err = plan.final_error()?;
     let ns = plan.final_error_nonsingular();
+    let phase = plan.final_phase_error()?;
     let config = &scenario.config;
     let utc = |t: f64| -> nsel_core::Result<Option<String>> {
         scenario
@@ -240,6 +248,7 @@ pub fn plan_report(scenario: &Scenario, plan: &Plan) -> nsel_core::Result<PlanRe
             i_deg: err.i * RAD_TO_DEG,
             raan_deg: err.raan * RAD_TO_DEG,
             argp_deg: err.argp * RAD_TO_DEG,
+            lambda_deg: phase.map(|p| p * RAD_TO_DEG),
         },
         final_error_nonsingular: NonsingularErrorJson {
             a_m: ns[0],
@@ -247,6 +256,7 @@ pub fn plan_report(scenario: &Scenario, plan: &Plan) -> nsel_core::Result<PlanRe
             eta: ns[2],
             zeta: ns[3],
             psi: ns[4],
+            lambda: phase,
         },
         final_state: StateJson {
             r_m: plan.final_state.r.into(),

@@ -571,7 +571,23 @@ impl Builder {
                 self.required("target.argp_deg", t.argp_deg)? * DEG_TO_RAD,
             )
         };
-        result.map_err(|e| self.value_error("target", e.to_string()))
+        let target = result.map_err(|e| self.value_error("target", e.to_string()))?;
+        let phased = match (t.lambda_deg, t.mean_longitude_deg) {
+            (Some(_), Some(_)) => {
+                return Err(self.key_error(
+                    "target",
+                    "give the phase as lambda_deg or mean_longitude_deg, not both",
+                ));
+            }
+            (None, None) => return Ok(target),
+            (Some(_), None) => target.with_true_longitude(
+                self.required("target.lambda_deg", t.lambda_deg)? * DEG_TO_RAD,
+            ),
+            (None, Some(_)) => target.with_mean_longitude(
+                self.required("target.mean_longitude_deg", t.mean_longitude_deg)? * DEG_TO_RAD,
+            ),
+        };
+        phased.map_err(|e| self.value_error("target", e.to_string()))
     }
 
     /// A change from the initial classical elements; absent keys mean no change in that element.
@@ -591,8 +607,22 @@ impl Builder {
             get("change.draan_deg", c.draan_deg)? * DEG_TO_RAD,
             get("change.dargp_deg", c.dargp_deg)? * DEG_TO_RAD,
         ];
-        TargetElements::from_classical_change(initial, delta)
-            .map_err(|e| self.value_error("change", format!("the target it gives is invalid: {e}")))
+        let invalid = |e: nsel_core::Error| {
+            self.value_error("change", format!("the target it gives is invalid: {e}"))
+        };
+        let target = TargetElements::from_classical_change(initial, delta).map_err(invalid)?;
+        match c.dlambda_deg {
+            None => Ok(target),
+            some => {
+                // The target's mean longitude at the start: the initial orbit's plus dlambda.
+                let dlambda = self.required("change.dlambda_deg", some)? * DEG_TO_RAD;
+                let l0 = initial
+                    .to_nonsingular()
+                    .and_then(|n| nsel_core::kepler::mean_longitude(&n))
+                    .map_err(invalid)?;
+                target.with_mean_longitude(l0 + dlambda).map_err(invalid)
+            }
+        }
     }
 
     fn plan(&self, p: &PlanTable, mu: f64) -> Result<PlanConfig, ScenarioError> {

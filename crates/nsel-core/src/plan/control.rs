@@ -1,4 +1,7 @@
-//! Burn placement (Eq 95) and the control matrix B of Eqs (70)-(90).
+//! Burn placement (Eq 95) and the control matrix B of Eqs (70)-(90); [`phase`]: B over a horizon of
+//! revolutions with the mean-longitude row.
+
+pub mod phase;
 
 use alloc::vec::Vec;
 use core::f64::consts::TAU;

@@ -1,20 +1,25 @@
 //! The controlled elements of a correction: (a, xi, eta, zeta, psi); lambda is not controlled
-//! (Sec IV, after Eq 69).
+//! (Sec IV, after Eq 69) unless a phase is given: then the target is a virtual satellite with
+//! that mean longitude at the plan's start, moving on its own Kepler orbit, and the plan also
+//! matches its mean longitude at the end of the horizon ([`crate::plan::control::phase`]).
 
 use nalgebra::Vector5;
 
 use crate::elements::validate_shape;
-use crate::math::require_finite;
+use crate::kepler::mean_longitude;
+use crate::math::{require_finite, wrap_pi};
 use crate::{ClassicalElements, Error, NonsingularElements, Result};
 
 /// Target orbit of a correction, as the five controlled nonsingular elements. Built only through
 /// its validating constructors, so a target is always a valid orbit (a > 0, e < 1, i < 180 deg).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(try_from = "NonsingularElements"))]
+#[cfg_attr(feature = "serde", serde(try_from = "TargetRepr", into = "TargetRepr"))]
 pub struct TargetElements {
     /// The elements, lambda = 0 (not controlled).
     elements: NonsingularElements,
+    /// The mean longitude at the plan's start (t = 0), rad, when the phase is controlled.
+    mean_longitude: Option<f64>,
 }
 
 impl TargetElements {
@@ -50,6 +55,70 @@ impl TargetElements {
     fn from_nonsingular_unchecked(n: &NonsingularElements) -> Self {
         Self {
             elements: n.with_lambda(0.0),
+            mean_longitude: None,
+        }
+    }
+
+    /// The same orbit as a virtual satellite whose mean longitude `l = M + argp + raan` at the
+    /// plan's start (t = 0) is `l0` (rad): the plan then also matches its mean longitude at the end
+    /// of the horizon.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] for a non-finite `l0`.
+    pub fn with_mean_longitude(self, l0: f64) -> Result<Self> {
+        require_finite("target mean longitude", l0)?;
+        Ok(Self {
+            mean_longitude: Some(l0),
+            ..self
+        })
+    }
+
+    /// As [`TargetElements::with_mean_longitude`], the phase given as the virtual satellite's true
+    /// longitude `lambda0` (rad) at the plan's start.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] for a non-finite `lambda0`.
+    pub fn with_true_longitude(self, lambda0: f64) -> Result<Self> {
+        require_finite("target true longitude", lambda0)?;
+        let l0 = mean_longitude(&self.elements.with_lambda(lambda0))?;
+        self.with_mean_longitude(l0)
+    }
+
+    /// The target without a phase (the five-element target).
+    pub fn without_phase(self) -> Self {
+        Self {
+            mean_longitude: None,
+            ..self
+        }
+    }
+
+    /// The virtual satellite's mean longitude at the plan's start, rad, if the phase is controlled.
+    pub fn mean_longitude(&self) -> Option<f64> {
+        self.mean_longitude
+    }
+
+    /// The virtual satellite's mean longitude at `t` (s since the plan's start), rad, not wrapped:
+    /// `l0 + n t` with n its mean motion for `mu` (m^3/s^2).
+    pub fn mean_longitude_at(&self, t: f64, mu: f64) -> Option<f64> {
+        self.mean_longitude
+            .map(|l0| l0 + self.elements.mean_motion(mu) * t)
+    }
+
+    /// Phase error of `achieved` (elements at time `t`, s since the plan's start): its mean
+    /// longitude minus the virtual satellite's there, wrapped to (-pi, pi], rad. `None` without a
+    /// phase target.
+    ///
+    /// # Errors
+    /// Invalid `achieved` elements.
+    pub fn phase_error(
+        &self,
+        achieved: &NonsingularElements,
+        t: f64,
+        mu: f64,
+    ) -> Result<Option<f64>> {
+        match self.mean_longitude_at(t, mu) {
+            None => Ok(None),
+            Some(l) => Ok(Some(wrap_pi(mean_longitude(achieved)? - l))),
         }
     }
 
@@ -115,8 +184,38 @@ impl TargetElements {
 
 impl TryFrom<NonsingularElements> for TargetElements {
     type Error = Error;
-    /// The target of nonsingular elements (lambda is ignored), validated.
+    /// The target of nonsingular elements (lambda is ignored, the phase is free), validated.
     fn try_from(n: NonsingularElements) -> Result<Self> {
         Self::from_nonsingular(n.a, n.xi, n.eta, n.zeta, n.psi)
+    }
+}
+
+/// The serialized form of a target: its elements and its phase, validated on the way in.
+#[cfg(feature = "serde")]
+#[derive(serde::Serialize, serde::Deserialize)]
+struct TargetRepr {
+    elements: NonsingularElements,
+    mean_longitude: Option<f64>,
+}
+
+#[cfg(feature = "serde")]
+impl From<TargetElements> for TargetRepr {
+    fn from(t: TargetElements) -> Self {
+        Self {
+            elements: t.elements,
+            mean_longitude: t.mean_longitude,
+        }
+    }
+}
+
+#[cfg(feature = "serde")]
+impl TryFrom<TargetRepr> for TargetElements {
+    type Error = Error;
+    fn try_from(r: TargetRepr) -> Result<Self> {
+        let target = Self::try_from(r.elements)?;
+        match r.mean_longitude {
+            None => Ok(target),
+            Some(l0) => target.with_mean_longitude(l0),
+        }
     }
 }

@@ -148,6 +148,7 @@ class Scenario:
         epoch: str | None = None,
         mass_kg: float | None = None,
         isp_s: float | None = None,
+        dlambda: float | None = None,
     ) -> Scenario: ...
     @staticmethod
     def from_file(path: str | PathLike[str]) -> Scenario: ...
@@ -233,6 +234,8 @@ class Plan:
     @property
     def history_nonsingular(self) -> _F64: ...
     @property
+    def history_phase_error(self) -> _F64 | None: ...
+    @property
     def history_error(self) -> _F64: ...
     @property
     def scenario(self) -> Scenario: ...
@@ -257,6 +260,7 @@ def plan(
     epoch: str | None = None,
     mass_kg: float | None = None,
     isp_s: float | None = None,
+    dlambda: float | None = None,
 ) -> Plan: ...
 
 # CCSDS messages.

@@ -62,17 +62,21 @@ def plot_plan(plan: Plan) -> tuple[Any, Any]:
     # Errors: achieved - target along the trajectory, angles in degrees, time in hours.
     t = plan.history_time / 3600.0
     err = plan.history_error
-    series = (
+    series = [
         ("a error (m)", err[:, 0]),
         ("e error", err[:, 1]),
         ("i error (deg)", np.degrees(err[:, 2])),
         ("raan error (deg)", np.degrees(err[:, 3])),
         ("argp error (deg)", np.degrees(err[:, 4])),
-    )
+    ]
+    phase = plan.history_phase_error
+    if phase is not None:
+        # With a phase target: the mean-longitude error against the virtual target.
+        series.append(("lambda error (deg)", np.degrees(phase)))
     errors, axes = plt.subplots(len(series), 1, sharex=True, figsize=(9.0, 10.0), squeeze=False)
     for k, (label, y) in enumerate(series):
         ax = axes[k][0]
-        ax.plot(t, y, color=COLORS[k])
+        ax.plot(t, y, color=COLORS[k % len(COLORS)])
         ax.set_ylabel(label)
         ax.grid(True, alpha=0.3)
     axes[-1][0].set_xlabel("time (h)")

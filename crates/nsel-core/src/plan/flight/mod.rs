@@ -23,7 +23,9 @@
 
 mod config;
 mod dynamics;
+mod horizon;
 mod report;
+mod shooting;
 mod two_body;
 
 use alloc::vec::Vec;
@@ -40,9 +42,9 @@ use two_body::{Waypoint, fly, require_perigee};
 use crate::math::wrap_pi;
 use crate::plan::control::{burn_longitudes, control_matrix};
 use crate::plan::problem::ImpulseProblem;
-use crate::plan::solve::solve;
 use crate::plan::target::TargetElements;
-use crate::{CartesianState, Error, Result, ShootingStop};
+use crate::{CartesianState, Error, Result};
+use shooting::shoot;
 
 /// Plans and executes `config.revolutions` correction orbits from `initial` towards `target`.
 ///
@@ -107,7 +109,19 @@ pub fn plan_with(
     let mut burns = Vec::with_capacity(per_orbit * config.revolutions);
     let mut leg = Vec::with_capacity(per_orbit);
     let mut revolutions = Vec::with_capacity(config.revolutions);
-    for revolution in 0..config.revolutions {
+    if let Some(l0) = target.mean_longitude() {
+        horizon::fly_horizon(
+            &mut here,
+            &mut burns,
+            &mut revolutions,
+            target,
+            l0,
+            config,
+            dynamics,
+            observer,
+        )?;
+    }
+    for revolution in revolutions.len()..config.revolutions {
         let report = correction_orbit(&mut here, &mut leg, revolution, target, config, dynamics)?;
         burns.append(&mut leg);
         if observer(&report).is_break() {
@@ -131,24 +145,9 @@ pub fn plan_with(
 
 /// The osculating elements at a waypoint, with the true longitude continued from its unwrapped
 /// longitude.
-fn unwrapped_elements(here: &Waypoint, mu: f64) -> Result<crate::NonsingularElements> {
+pub(crate) fn unwrapped_elements(here: &Waypoint, mu: f64) -> Result<crate::NonsingularElements> {
     let osculating = here.state.to_nonsingular(mu)?;
     Ok(osculating.with_lambda(here.longitude + wrap_pi(osculating.lambda - here.longitude)))
-}
-
-/// Relative error in a, and absolute error in xi, eta, zeta, psi, within the round-off of an orbit
-/// flown through Cartesian states (a few hundred epsilons).
-const ROUND_OFF_A: f64 = 1e-13;
-const ROUND_OFF_ELEMENTS: f64 = 1e-13;
-
-/// The shooting error (in units of its tolerances) within which a stalled iteration continues
-/// along its active burns instead of re-solving.
-const CONTINUE_WITHIN: f64 = 1e6;
-/// Burns above this fraction of an orbit's cost are its active burns for the continued shooting.
-const ACTIVE_BURN: f64 = 1e-6;
-
-fn norm3(x: &[f64; 3]) -> f64 {
-    crate::math::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2])
 }
 
 /// Plans one orbit from `here` with the configured strategy, flies it, leaves its burns in `leg`
@@ -166,85 +165,37 @@ fn correction_orbit(
     let b = control_matrix(&start, config.burn_spacing, mu)?;
     let longitudes = burn_longitudes(start.lambda, config.burn_spacing)?;
     let negligible = config.tolerance.rows();
-    let mut commanded = target.error_from(&start);
+    let commanded = target.error_from(&start);
     let mut problem = ImpulseProblem::with_tolerance(&b, &commanded, &negligible)?;
-    let mut iterations = 0;
-    let mut best_error = f64::INFINITY;
-    let mut continuing = false;
-    let mut solution = solve(&problem, &config.solver, None)?;
-    loop {
-        iterations += 1;
-        leg.clear();
-        let end = fly(
-            here,
-            revolution,
-            &longitudes,
-            &solution.dv,
-            dynamics,
-            mu,
-            config.min_radius,
-            leg,
-        )?;
-        let residual = target.error_from(&end.state.to_nonsingular(mu)?);
-        let shooting = &config.shooting;
-        let converged = residual[0].abs() < shooting.tol_a
-            && residual.rows(1, 4).amax() < shooting.tol_elements;
-        if config.strategy == Strategy::Feedback || converged {
-            let report = RevolutionReport {
+    let shot = shoot(
+        &mut problem,
+        commanded,
+        &negligible,
+        config,
+        target.a(),
+        |dv| {
+            leg.clear();
+            let end = fly(
+                here,
                 revolution,
-                t_start: here.t,
-                commanded: commanded.into(),
-                solution,
-                shooting_iterations: iterations,
-                residual: residual.into(),
-            };
-            *here = end;
-            return Ok(report);
-        }
-        // The error in units of the tolerances; an iteration that does not halve the best error so
-        // far has stalled (at round-off, or on a change too large), rather than being slow.
-        let error = (residual[0].abs() / shooting.tol_a)
-            .max(residual.rows(1, 4).amax() / shooting.tol_elements);
-        if iterations >= shooting.max_iterations {
-            return Err(Error::ShootingNotConverged {
-                iterations,
-                residual_a_m: residual[0].abs(),
-                residual_max: residual.rows(1, 4).amax(),
-                tol_a_m: shooting.tol_a,
-                tol_elements: shooting.tol_elements,
-                stop: if error <= 0.5 * best_error {
-                    ShootingStop::StillConverging
-                } else if error <= 100.0
-                    || (residual[0].abs() <= ROUND_OFF_A * target.a()
-                        && residual.rows(1, 4).amax() <= ROUND_OFF_ELEMENTS)
-                {
-                    ShootingStop::RoundOff
-                } else {
-                    ShootingStop::Stalled
-                },
-            });
-        }
-        // Near a degenerate optimum the optimal split can jump between neighbouring burns as de
-        // moves, and the fixed-point iteration then cycles between two splits. Once it stalls
-        // close to the target, it goes on with the split it has: dv moves along the active burns
-        // only (Gauss-Newton on the flown orbit, with B restricted to them). The moves are then
-        // tiny against the change, so the certificate stays tight to second order (see
-        // `ImpulseProblem::shift_along`); far from the target, re-solving is the only safe step.
-        continuing |= error > 0.5 * best_error && error <= CONTINUE_WITHIN;
-        best_error = best_error.min(error);
-        commanded += residual;
-        problem.update_de(&commanded, &negligible)?;
-        solution = if continuing {
-            let active: Vec<bool> = solution
-                .dv
-                .iter()
-                .map(|d| norm3(d) > ACTIVE_BURN * solution.cost)
-                .collect();
-            let dv = problem.shift_along(&solution.dv, &residual, &active)?;
-            problem.certify(&dv, &solution.dual, solution.status, solution.iterations)?
-        } else {
-            // Each iteration re-solves the same B with a nearby de: warm-start from its dual.
-            solve(&problem, &config.solver, Some(&solution.dual))?
-        };
-    }
+                &longitudes,
+                dv,
+                dynamics,
+                mu,
+                config.min_radius,
+                leg,
+            )?;
+            Ok((end, target.error_from(&end.state.to_nonsingular(mu)?)))
+        },
+    )?;
+    let report = RevolutionReport {
+        revolution,
+        t_start: here.t,
+        commanded: shot.commanded.into(),
+        solution: shot.solution,
+        shooting_iterations: shot.iterations,
+        residual: shot.residual.into(),
+    };
+    *here = shot.end;
+    Ok(report)
 }

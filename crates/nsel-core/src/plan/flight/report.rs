@@ -191,9 +191,24 @@ impl Plan {
         (-self.target.error_from(&self.final_elements)).into()
     }
 
-    /// Whether every final error is within [`Plan::tolerance`].
+    /// Final phase error, rad: the mean longitude reached minus the target's at the end of the
+    /// horizon ([`Plan::final_time`]), wrapped to (-pi, pi]; `None` when the phase is free.
+    ///
+    /// # Errors
+    /// Never in practice: the final elements are a flown orbit.
+    pub fn final_phase_error(&self) -> Result<Option<f64>> {
+        self.target
+            .phase_error(&self.final_elements, self.final_time, self.mu)
+    }
+
+    /// Whether every final error is within [`Plan::tolerance`] (the phase error, when the phase is
+    /// targeted, within its `elements` tolerance, in rad).
     pub fn converged(&self) -> bool {
-        self.tolerance.contains(&self.final_error_nonsingular())
+        let phase = match self.final_phase_error() {
+            Ok(phase) => phase.is_none_or(|p| p.abs() <= self.tolerance.elements),
+            Err(_) => false,
+        };
+        phase && self.tolerance.contains(&self.final_error_nonsingular())
     }
 
     /// Final classical errors, achieved minus target.

@@ -1,0 +1,123 @@
+//! The command iteration shared by every leg a plan flies: one solve for feedback; for shooting, a
+//! fixed-point iteration on the commanded change, `de_cmd <- de_cmd + (target - achieved)`, flying
+//! the burns on the exact trajectory each time until the achieved elements match the target. It
+//! is generic over the rows of B: the five elements of one correction orbit, or the six of a
+//! horizon with its phase row.
+
+use alloc::vec::Vec;
+
+use nalgebra::SVector;
+
+use crate::plan::flight::config::{PlanConfig, Strategy};
+use crate::plan::flight::two_body::Waypoint;
+use crate::plan::problem::{ImpulseProblem, ImpulseSolution};
+use crate::plan::solve::solve;
+use crate::{Error, Result, ShootingStop};
+
+/// Relative error in a, and absolute error in the other rows, within the round-off of an orbit
+/// flown through Cartesian states (a few hundred epsilons).
+const ROUND_OFF_A: f64 = 1e-13;
+const ROUND_OFF_ELEMENTS: f64 = 1e-13;
+
+/// The shooting error (in units of its tolerances) within which a stalled iteration continues
+/// along its active burns instead of re-solving.
+const CONTINUE_WITHIN: f64 = 1e6;
+/// Burns above this fraction of an orbit's cost are its active burns for the continued shooting.
+const ACTIVE_BURN: f64 = 1e-6;
+
+fn norm3(x: &[f64; 3]) -> f64 {
+    crate::math::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2])
+}
+
+/// The accepted iterate of a leg.
+pub(crate) struct Shot<const M: usize> {
+    /// The solution that was flown.
+    pub solution: ImpulseSolution,
+    /// The command it was solved for.
+    pub commanded: SVector<f64, M>,
+    /// Solves performed.
+    pub iterations: usize,
+    /// target - achieved at the end of the leg (row 0 a in m, then the other rows).
+    pub residual: SVector<f64, M>,
+    /// Where the leg ends.
+    pub end: Waypoint,
+}
+
+/// Solves `problem` (built for `commanded`) and flies it with `fly`, which returns where the leg
+/// ends and its residual; with [`Strategy::Shooting`], iterates until row 0 is within
+/// `tol_a` and the others within `tol_elements`. `target_a` (m) scales the round-off test.
+///
+/// # Errors
+/// The errors of the solver and of `fly`; [`Error::ShootingNotConverged`] at the iteration cap.
+pub(crate) fn shoot<const M: usize>(
+    problem: &mut ImpulseProblem<M>,
+    mut commanded: SVector<f64, M>,
+    negligible: &SVector<f64, M>,
+    config: &PlanConfig,
+    target_a: f64,
+    mut fly: impl FnMut(&[[f64; 3]]) -> Result<(Waypoint, SVector<f64, M>)>,
+) -> Result<Shot<M>> {
+    let mut iterations = 0;
+    let mut best_error = f64::INFINITY;
+    let mut continuing = false;
+    let mut solution = solve(problem, &config.solver, None)?;
+    loop {
+        iterations += 1;
+        let (end, residual) = fly(&solution.dv)?;
+        let shooting = &config.shooting;
+        let others = residual.rows(1, M - 1).amax();
+        let converged = residual[0].abs() < shooting.tol_a && others < shooting.tol_elements;
+        if config.strategy == Strategy::Feedback || converged {
+            return Ok(Shot {
+                solution,
+                commanded,
+                iterations,
+                residual,
+                end,
+            });
+        }
+        // The error in units of the tolerances; an iteration that does not halve the best error so
+        // far has stalled (at round-off, or on a change too large), rather than being slow.
+        let error = (residual[0].abs() / shooting.tol_a).max(others / shooting.tol_elements);
+        if iterations >= shooting.max_iterations {
+            return Err(Error::ShootingNotConverged {
+                iterations,
+                residual_a_m: residual[0].abs(),
+                residual_max: others,
+                tol_a_m: shooting.tol_a,
+                tol_elements: shooting.tol_elements,
+                stop: if error <= 0.5 * best_error {
+                    ShootingStop::StillConverging
+                } else if error <= 100.0
+                    || (residual[0].abs() <= ROUND_OFF_A * target_a && others <= ROUND_OFF_ELEMENTS)
+                {
+                    ShootingStop::RoundOff
+                } else {
+                    ShootingStop::Stalled
+                },
+            });
+        }
+        // Near a degenerate optimum the optimal split can jump between neighbouring burns as de
+        // moves, and the fixed-point iteration then cycles between two splits. Once it stalls
+        // close to the target, it goes on with the split it has: dv moves along the active burns
+        // only (Gauss-Newton on the flown orbit, with B restricted to them). The moves are then
+        // tiny against the change, so the certificate stays tight to second order (see
+        // `ImpulseProblem::shift_along`); far from the target, re-solving is the only safe step.
+        continuing |= error > 0.5 * best_error && error <= CONTINUE_WITHIN;
+        best_error = best_error.min(error);
+        commanded += residual;
+        problem.update_de(&commanded, negligible)?;
+        solution = if continuing {
+            let active: Vec<bool> = solution
+                .dv
+                .iter()
+                .map(|d| norm3(d) > ACTIVE_BURN * solution.cost)
+                .collect();
+            let dv = problem.shift_along(&solution.dv, &residual, &active)?;
+            problem.certify(&dv, &solution.dual, solution.status, solution.iterations)?
+        } else {
+            // Each iteration re-solves the same B with a nearby de: warm-start from its dual.
+            solve(problem, &config.solver, Some(&solution.dual))?
+        };
+    }
+}
