@@ -26,7 +26,7 @@ use crate::plan::flight::report::{Burn, RevolutionReport};
 use crate::plan::flight::shooting::shoot;
 use crate::plan::flight::two_body::{Waypoint, fly};
 use crate::plan::flight::unwrapped_elements;
-use crate::plan::problem::{ImpulseProblem, ImpulseSolution};
+use crate::plan::problem::ImpulseSolution;
 use crate::plan::target::TargetElements;
 use crate::{Error, Result};
 
@@ -87,9 +87,8 @@ pub(crate) fn fly_horizon(
             .copy_from(&target.error_from(&start));
         let l_target = l0 + target.elements().mean_motion(mu) * (here.t + horizon.duration());
         commanded[PHASE_ROW] = wrap_pi(l_target - horizon.free_mean_longitude);
-        let mut problem = ImpulseProblem::with_tolerance(&horizon.b, &commanded, &negligible)?;
         let shot = shoot(
-            &mut problem,
+            &horizon.b,
             commanded,
             &negligible,
             config,

@@ -41,7 +41,6 @@ use two_body::{Waypoint, fly, require_perigee};
 
 use crate::math::wrap_pi;
 use crate::plan::control::{burn_longitudes, control_matrix};
-use crate::plan::problem::ImpulseProblem;
 use crate::plan::target::TargetElements;
 use crate::{CartesianState, Error, Result};
 use shooting::shoot;
@@ -166,28 +165,20 @@ fn correction_orbit(
     let longitudes = burn_longitudes(start.lambda, config.burn_spacing)?;
     let negligible = config.tolerance.rows();
     let commanded = target.error_from(&start);
-    let mut problem = ImpulseProblem::with_tolerance(&b, &commanded, &negligible)?;
-    let shot = shoot(
-        &mut problem,
-        commanded,
-        &negligible,
-        config,
-        target.a(),
-        |dv| {
-            leg.clear();
-            let end = fly(
-                here,
-                revolution,
-                &longitudes,
-                dv,
-                dynamics,
-                mu,
-                config.min_radius,
-                leg,
-            )?;
-            Ok((end, target.error_from(&end.state.to_nonsingular(mu)?)))
-        },
-    )?;
+    let shot = shoot(&b, commanded, &negligible, config, target.a(), |dv| {
+        leg.clear();
+        let end = fly(
+            here,
+            revolution,
+            &longitudes,
+            dv,
+            dynamics,
+            mu,
+            config.min_radius,
+            leg,
+        )?;
+        Ok((end, target.error_from(&end.state.to_nonsingular(mu)?)))
+    })?;
     let report = RevolutionReport {
         revolution,
         t_start: here.t,

@@ -6,7 +6,7 @@
 
 use alloc::vec::Vec;
 
-use nalgebra::SVector;
+use nalgebra::{DMatrix, SVector};
 
 use crate::plan::flight::config::{PlanConfig, Strategy};
 use crate::plan::flight::two_body::Waypoint;
@@ -43,20 +43,22 @@ pub(crate) struct Shot<const M: usize> {
     pub end: Waypoint,
 }
 
-/// Solves `problem` (built for `commanded`) and flies it with `fly`, which returns where the leg
+/// Solves `min sum ||dv_j|| s.t. B dv = commanded` (rows the burns cannot move dropped within
+/// `negligible`) and flies it with `fly`, which returns where the leg
 /// ends and its residual; with [`Strategy::Shooting`], iterates until row 0 is within
 /// `tol_a` and the others within `tol_elements`. `target_a` (m) scales the round-off test.
 ///
 /// # Errors
 /// The errors of the solver and of `fly`; [`Error::ShootingNotConverged`] at the iteration cap.
 pub(crate) fn shoot<const M: usize>(
-    problem: &mut ImpulseProblem<M>,
+    b: &DMatrix<f64>,
     mut commanded: SVector<f64, M>,
     negligible: &SVector<f64, M>,
     config: &PlanConfig,
     target_a: f64,
     mut fly: impl FnMut(&[[f64; 3]]) -> Result<(Waypoint, SVector<f64, M>)>,
 ) -> Result<Shot<M>> {
+    let problem = &mut ImpulseProblem::with_tolerance(b, &commanded, negligible)?;
     let mut iterations = 0;
     let mut best_error = f64::INFINITY;
     let mut continuing = false;
