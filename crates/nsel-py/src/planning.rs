@@ -22,6 +22,7 @@ use pyo3::types::PyBytes;
 use crate::arrays::{StateArrays, int_out, matrix, matrix_out, vec_out, vector, vector_of};
 use crate::elements::classical;
 use crate::errors::{CoreError, CoreResultExt, invalid_input, scenario_error};
+use crate::propagation::{PyDynamics, PySpacecraft};
 
 /// Degrees to radians, written as the scenario files are read (`spacing_deg * DEG_TO_RAD`), so the same
 /// spacing in degrees gives the same radians bit for bit.
@@ -91,6 +92,28 @@ fn state_out<'py>(py: Python<'py>, s: &CartesianState) -> StateArrays<'py> {
     )
 }
 
+/// `base` (the mass and Isp arguments) with the solar-pressure properties of `given`; a mass in
+/// both must agree.
+fn with_spacecraft(base: Spacecraft, given: Option<&PySpacecraft>) -> PyResult<Spacecraft> {
+    let Some(given) = given.map(|g| &g.inner) else {
+        return Ok(base);
+    };
+    let mass_kg = match (base.mass_kg, given.mass_kg) {
+        (Some(a), Some(b)) if a != b => {
+            return Err(invalid_input(format!(
+                "mass_kg: {a} kg and spacecraft.mass_kg {b} kg disagree (give one)"
+            )));
+        }
+        (a, b) => a.or(b),
+    };
+    Ok(Spacecraft {
+        mass_kg,
+        srp_area_m2: given.srp_area_m2,
+        cr: given.cr,
+        ..base
+    })
+}
+
 /// The target with its phase: the true longitude `lambda0` at the start (a sixth target entry,
 /// rad), or `dlambda` (rad), the target's mean longitude minus the initial orbit's at the start.
 fn phased(
@@ -118,7 +141,7 @@ fn phased(
 /// paper's examples (`Scenario.paper_example`), or from arrays:
 ///
 /// Scenario(initial, target, burn_spacing_deg, revolutions, mu=MU_EARTH, strategy="feedback",
-/// name=None)
+/// name=None, ..., dynamics=None, spacecraft=None)
 ///
 /// Parameters
 /// ----------
@@ -146,6 +169,13 @@ fn phased(
 /// mass_kg, isp_s : float or None, optional
 ///     The spacecraft's mass at the start [kg] and its thrusters' specific impulse [s]: needed by
 ///     `Plan.to_opm` (MAN_DELTA_MASS).
+/// dynamics : Dynamics or None, optional
+///     The model the plan is flown through (None: two-body with `mu`). "perturbed" needs the
+///     epoch, mu = MU_EARTH and, with SRP, the spacecraft's mass, area and Cr; the planner stays
+///     two-body, the burns are executed (and the history and OEM sampled) through the model.
+/// spacecraft : Spacecraft or None, optional
+///     Mass, area facing the Sun and Cr for solar radiation pressure (a mass given both here and
+///     as `mass_kg` must agree).
 /// dlambda : float or None, optional
 ///     The phase as a change [rad]: the target's mean longitude minus the initial orbit's at the
 ///     start (a relocation by dlambda when a is unchanged). Not with a six-entry target.
@@ -187,7 +217,7 @@ impl PyScenario {
 #[pymethods]
 impl PyScenario {
     #[new]
-    #[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback", solver = "structured", name = None, epoch = None, mass_kg = None, isp_s = None, dlambda = None))]
+    #[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback", solver = "structured", name = None, epoch = None, mass_kg = None, isp_s = None, dynamics = None, spacecraft = None, dlambda = None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         initial: &Bound<'_, PyAny>,
@@ -201,6 +231,8 @@ impl PyScenario {
         epoch: Option<&str>,
         mass_kg: Option<f64>,
         isp_s: Option<f64>,
+        dynamics: Option<PyRef<'_, PyDynamics>>,
+        spacecraft: Option<PyRef<'_, PySpacecraft>>,
         dlambda: Option<f64>,
     ) -> PyResult<Self> {
         let epoch = epoch
@@ -234,22 +266,33 @@ impl PyScenario {
             dlambda,
             &initial,
         )?;
-        Ok(Self {
-            inner: Scenario {
-                name,
-                epoch,
-                spacecraft: Spacecraft {
-                    mass_kg,
-                    isp_s,
-                    ..Spacecraft::default()
-                },
-                dynamics: nsel_scenario::Dynamics::default(),
-                min_burn_m_s: DEFAULT_MIN_BURN_M_S,
-                initial: Initial::Classical(initial),
-                target,
-                config,
+        let spacecraft = with_spacecraft(
+            Spacecraft {
+                mass_kg,
+                isp_s,
+                ..Spacecraft::default()
             },
-        })
+            spacecraft.as_deref(),
+        )?;
+        let scenario = Scenario {
+            name,
+            epoch,
+            spacecraft,
+            dynamics: dynamics.map_or_else(nsel_scenario::Dynamics::default, |d| d.inner),
+            min_burn_m_s: DEFAULT_MIN_BURN_M_S,
+            initial: Initial::Classical(initial),
+            target,
+            config,
+        };
+        // What the model needs (the epoch, SRP's spacecraft data, GM = MU_EARTH), up front, as
+        // a scenario file's `[dynamics]` is checked when it is read.
+        nsel_scenario::flown::Replay::of(&scenario).map_err(|e| match e {
+            nsel_core::Error::Dynamics { message, .. } => {
+                invalid_input(format!("dynamics: {message}"))
+            }
+            other => CoreError::from(other).into(),
+        })?;
+        Ok(Self { inner: scenario })
     }
 
     /// Reads a scenario file of the `nsel` command line: TOML, or JSON if the name ends in .json
@@ -432,7 +475,7 @@ impl PyPlan {
     fn history(&self, py: Python<'_>) -> PyResult<&[HistorySample]> {
         self.history
             .get_or_try_init(py, || {
-                self.plan.history(self.scenario.config.history_step).py()
+                nsel_scenario::flown::history(&self.scenario, &self.plan).py()
             })
             .map(Vec::as_slice)
     }
@@ -803,6 +846,11 @@ impl PyPlan {
 ///     The epoch of the start with its time scale, for `Plan.to_opm` and `Plan.to_oem`.
 /// mass_kg, isp_s : float or None, optional
 ///     Mass at the start [kg] and specific impulse [s], for `Plan.to_opm`.
+/// dynamics : Dynamics or None, optional
+///     The model the plan is flown through, as `nsel plan` flies a scenario's `[dynamics]`
+///     (None: two-body); "perturbed" needs `epoch`.
+/// spacecraft : Spacecraft or None, optional
+///     Mass, area and Cr for solar radiation pressure.
 /// dlambda : float or None, optional
 ///     The target's mean longitude minus the initial orbit's at the start [rad] (see `Scenario`).
 ///
@@ -820,7 +868,7 @@ impl PyPlan {
 /// SolverError
 ///     The conic solver failed; ShootingError if shooting did not converge.
 #[pyfunction]
-#[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback", solver = "structured", epoch = None, mass_kg = None, isp_s = None, dlambda = None))]
+#[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback", solver = "structured", epoch = None, mass_kg = None, isp_s = None, dynamics = None, spacecraft = None, dlambda = None))]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn plan(
     py: Python<'_>,
@@ -834,6 +882,8 @@ pub(crate) fn plan(
     epoch: Option<&str>,
     mass_kg: Option<f64>,
     isp_s: Option<f64>,
+    dynamics: Option<PyRef<'_, PyDynamics>>,
+    spacecraft: Option<PyRef<'_, PySpacecraft>>,
     dlambda: Option<f64>,
 ) -> PyResult<PyPlan> {
     PyScenario::new(
@@ -848,6 +898,8 @@ pub(crate) fn plan(
         epoch,
         mass_kg,
         isp_s,
+        dynamics,
+        spacecraft,
         dlambda,
     )?
     .run(py)

@@ -148,6 +148,8 @@ class Scenario:
         epoch: str | None = None,
         mass_kg: float | None = None,
         isp_s: float | None = None,
+        dynamics: Dynamics | None = None,
+        spacecraft: Spacecraft | None = None,
         dlambda: float | None = None,
     ) -> Scenario: ...
     @staticmethod
@@ -260,6 +262,8 @@ def plan(
     epoch: str | None = None,
     mass_kg: float | None = None,
     isp_s: float | None = None,
+    dynamics: Dynamics | None = None,
+    spacecraft: Spacecraft | None = None,
     dlambda: float | None = None,
 ) -> Plan: ...
 
