@@ -114,6 +114,28 @@ fn with_spacecraft(base: Spacecraft, given: Option<&PySpacecraft>) -> PyResult<S
     })
 }
 
+/// The target with its phase: the true longitude `lambda0` at the start (a sixth target entry,
+/// rad), or `dlambda` (rad), the target's mean longitude minus the initial orbit's at the start.
+fn phased(
+    target: TargetElements,
+    lambda0: Option<f64>,
+    dlambda: Option<f64>,
+    initial: &nsel_core::ClassicalElements,
+) -> PyResult<TargetElements> {
+    match (lambda0, dlambda) {
+        (Some(_), Some(_)) => Err(invalid_input(
+            "give the phase as a sixth target entry or as dlambda, not both",
+        )),
+        (None, None) => Ok(target),
+        (Some(lambda0), None) => target.with_true_longitude(lambda0).py_context("target"),
+        (None, Some(dlambda)) => initial
+            .to_nonsingular()
+            .and_then(|n| nsel_core::kepler::mean_longitude(&n))
+            .and_then(|l0| target.with_mean_longitude(l0 + dlambda))
+            .py_context("dlambda"),
+    }
+}
+
 /// A correction problem: initial state, target, burn spacing, revolutions, strategy and mu, in SI
 /// units. Made from a scenario file (`Scenario.from_file`, the command line's format), one of the
 /// paper's examples (`Scenario.paper_example`), or from arrays:
@@ -126,8 +148,10 @@ fn with_spacecraft(base: Spacecraft, given: Option<&PySpacecraft>) -> PyResult<S
 /// initial : array_like, (6,)
 ///     Initial osculating classical elements (a [m], e, i [rad], raan [rad], argp [rad], f [rad]).
 /// target : array_like, (5,) or (6,)
-///     Target classical elements (a [m], e, i [rad], raan [rad], argp [rad]); a sixth entry (f) is
-///     ignored, since lambda is not controlled.
+///     Target classical elements (a [m], e, i [rad], raan [rad], argp [rad]). A sixth entry is the
+///     target's true longitude at the start [rad]: the target is then a virtual satellite on its
+///     own Kepler orbit, and the plan also matches its mean longitude at the end of the horizon
+///     (one SOCP over every revolution). With five entries the phase is free.
 /// burn_spacing_deg : float
 ///     True-longitude step between burns, deg; must divide 360.
 /// revolutions : int
@@ -152,6 +176,9 @@ fn with_spacecraft(base: Spacecraft, given: Option<&PySpacecraft>) -> PyResult<S
 /// spacecraft : Spacecraft or None, optional
 ///     Mass, area facing the Sun and Cr for solar radiation pressure (a mass given both here and
 ///     as `mass_kg` must agree).
+/// dlambda : float or None, optional
+///     The phase as a change [rad]: the target's mean longitude minus the initial orbit's at the
+///     start (a relocation by dlambda when a is unchanged). Not with a six-entry target.
 ///
 /// Raises
 /// ------
@@ -190,7 +217,7 @@ impl PyScenario {
 #[pymethods]
 impl PyScenario {
     #[new]
-    #[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback", solver = "structured", name = None, epoch = None, mass_kg = None, isp_s = None, dynamics = None, spacecraft = None))]
+    #[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback", solver = "structured", name = None, epoch = None, mass_kg = None, isp_s = None, dynamics = None, spacecraft = None, dlambda = None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         initial: &Bound<'_, PyAny>,
@@ -206,6 +233,7 @@ impl PyScenario {
         isp_s: Option<f64>,
         dynamics: Option<PyRef<'_, PyDynamics>>,
         spacecraft: Option<PyRef<'_, PySpacecraft>>,
+        dlambda: Option<f64>,
     ) -> PyResult<Self> {
         let epoch = epoch
             .map(|text| Epoch::parse(text).map_err(|e| invalid_input(format!("epoch: {e}"))))
@@ -232,8 +260,12 @@ impl PyScenario {
             .and_then(|s| s.to_nonsingular(mu))
             .py_context("initial")?;
         let t = vector_of(target, "target", &[5, 6])?;
-        let target =
-            TargetElements::from_classical(t[0], t[1], t[2], t[3], t[4]).py_context("target")?;
+        let target = phased(
+            TargetElements::from_classical(t[0], t[1], t[2], t[3], t[4]).py_context("target")?,
+            t.get(5).copied(),
+            dlambda,
+            &initial,
+        )?;
         let spacecraft = with_spacecraft(
             Spacecraft {
                 mass_kg,
@@ -585,15 +617,16 @@ impl PyPlan {
     }
 
     /// Final classical errors, achieved - target, as in the JSON report: keys a_m, e, i_deg,
-    /// raan_deg, argp_deg. An angle the target leaves undefined is 0 (argp for e = 0, raan for
-    /// i = 0).
+    /// raan_deg, argp_deg, and lambda_deg (the mean-longitude error at the end of the horizon,
+    /// wrapped to (-180, 180]) when the phase is targeted. An angle the target leaves undefined is 0
+    /// (argp for e = 0, raan for i = 0).
     #[getter]
     fn final_error<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         self.to_dict(py)?.get_item("final_error")
     }
 
     /// Final nonsingular errors, achieved - target, as in the JSON report: keys a_m, xi, eta,
-    /// zeta, psi.
+    /// zeta, psi, and lambda [rad] when the phase is targeted.
     #[getter]
     fn final_error_nonsingular<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         self.to_dict(py)?.get_item("final_error_nonsingular")
@@ -644,6 +677,31 @@ impl PyPlan {
         Ok(matrix_out(py, h.len(), 6, |i, j| {
             h[i].nonsingular.to_array()[j]
         }))
+    }
+
+    /// Mean-longitude (phase) error along the trajectory, achieved - target (the virtual
+    /// target's mean longitude at each sample's time), rad, wrapped to (-pi, pi], (n,); None when
+    /// the phase is free.
+    #[getter]
+    fn history_phase_error<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<Option<Bound<'py, PyArray1<f64>>>> {
+        if self.plan.target.mean_longitude().is_none() {
+            return Ok(None);
+        }
+        let target = &self.plan.target;
+        let phase = self
+            .history(py)?
+            .iter()
+            .map(|h| {
+                target
+                    .phase_error(&h.nonsingular, h.t, self.plan.mu)
+                    .map(|p| p.unwrap_or(0.0))
+            })
+            .collect::<nsel_core::Result<Vec<f64>>>()
+            .py()?;
+        Ok(Some(vec_out(py, phase)))
     }
 
     /// Classical element errors along the trajectory, achieved - target (a [m], e, i, raan,
@@ -774,7 +832,8 @@ impl PyPlan {
 /// initial : array_like, (6,)
 ///     Initial osculating classical elements (a [m], e, i [rad], raan [rad], argp [rad], f [rad]).
 /// target : array_like, (5,) or (6,)
-///     Target classical elements (a [m], e, i [rad], raan [rad], argp [rad]); f is ignored.
+///     Target classical elements (a [m], e, i [rad], raan [rad], argp [rad]), and optionally the
+///     target's true longitude at the start [rad] (see `Scenario`).
 /// burn_spacing_deg : float
 ///     True-longitude step between burns, deg; must divide 360.
 /// revolutions : int
@@ -792,6 +851,8 @@ impl PyPlan {
 ///     (None: two-body); "perturbed" needs `epoch`.
 /// spacecraft : Spacecraft or None, optional
 ///     Mass, area and Cr for solar radiation pressure.
+/// dlambda : float or None, optional
+///     The target's mean longitude minus the initial orbit's at the start [rad] (see `Scenario`).
 ///
 /// Returns
 /// -------
@@ -807,7 +868,7 @@ impl PyPlan {
 /// SolverError
 ///     The conic solver failed; ShootingError if shooting did not converge.
 #[pyfunction]
-#[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback", solver = "structured", epoch = None, mass_kg = None, isp_s = None, dynamics = None, spacecraft = None))]
+#[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback", solver = "structured", epoch = None, mass_kg = None, isp_s = None, dynamics = None, spacecraft = None, dlambda = None))]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn plan(
     py: Python<'_>,
@@ -823,6 +884,7 @@ pub(crate) fn plan(
     isp_s: Option<f64>,
     dynamics: Option<PyRef<'_, PyDynamics>>,
     spacecraft: Option<PyRef<'_, PySpacecraft>>,
+    dlambda: Option<f64>,
 ) -> PyResult<PyPlan> {
     PyScenario::new(
         initial,
@@ -838,6 +900,7 @@ pub(crate) fn plan(
         isp_s,
         dynamics,
         spacecraft,
+        dlambda,
     )?
     .run(py)
 }

@@ -150,6 +150,7 @@ class Scenario:
         isp_s: float | None = None,
         dynamics: Dynamics | None = None,
         spacecraft: Spacecraft | None = None,
+        dlambda: float | None = None,
     ) -> Scenario: ...
     @staticmethod
     def from_file(path: str | PathLike[str]) -> Scenario: ...
@@ -235,6 +236,8 @@ class Plan:
     @property
     def history_nonsingular(self) -> _F64: ...
     @property
+    def history_phase_error(self) -> _F64 | None: ...
+    @property
     def history_error(self) -> _F64: ...
     @property
     def scenario(self) -> Scenario: ...
@@ -261,6 +264,7 @@ def plan(
     isp_s: float | None = None,
     dynamics: Dynamics | None = None,
     spacecraft: Spacecraft | None = None,
+    dlambda: float | None = None,
 ) -> Plan: ...
 
 # CCSDS messages.
