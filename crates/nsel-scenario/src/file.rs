@@ -15,6 +15,17 @@ pub(crate) struct ScenarioFile {
     pub plan: Option<PlanTable>,
     pub spacecraft: Option<SpacecraftTable>,
     pub dynamics: Option<DynamicsTable>,
+    pub errors: Option<ErrorsTable>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct ErrorsTable {
+    pub dv_magnitude_sigma: Option<f64>,
+    pub dv_pointing_sigma_deg: Option<f64>,
+    pub position_sigma_m: Option<f64>,
+    pub velocity_sigma_m_s: Option<f64>,
+    pub seed: Option<i64>,
 }
 
 #[derive(Debug, Deserialize)]

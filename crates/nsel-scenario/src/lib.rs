@@ -6,6 +6,7 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+mod dispersion;
 mod dynamics;
 mod epoch_serde;
 mod error;
@@ -16,6 +17,7 @@ pub mod report;
 mod scenario;
 mod spacecraft;
 
+pub use dispersion::{Errors, MonteCarloRuns};
 pub use dynamics::{Dynamics, MAX_GRAVITY_DEGREE, Model};
 pub use error::ScenarioError;
 pub use nsel_ccsds::{Epoch, TimeSystem};

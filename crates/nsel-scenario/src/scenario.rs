@@ -10,6 +10,7 @@ use nsel_core::plan::{
 use nsel_core::{CartesianState, ClassicalElements, MU_EARTH, Num};
 
 use crate::ScenarioError;
+use crate::dispersion::Errors;
 use crate::dynamics::{Dynamics, Model};
 use crate::file::{
     ChangeTable, DynamicsTable, InitialTable, PlanTable, ScenarioFile, SpacecraftTable, TargetTable,
@@ -41,6 +42,8 @@ pub struct Scenario {
     pub dynamics: Dynamics,
     /// Burns below this magnitude are left out of written OPMs, m/s (default 1e-6).
     pub min_burn_m_s: f64,
+    /// The `[errors]` table: the dispersions and seed of a Monte Carlo (default: none, seed 0).
+    pub errors: Errors,
     /// Where the deputy starts.
     pub initial: Initial,
     /// The controlled target elements.
@@ -132,6 +135,7 @@ impl Scenario {
             spacecraft: Spacecraft::default(),
             dynamics: Dynamics::default(),
             min_burn_m_s: DEFAULT_MIN_BURN_M_S,
+            errors: Errors::default(),
             initial: Initial::Classical(s.initial),
             target: s.target_elements()?,
             config: PlanConfig::new(s.burn_spacing, s.revolutions),
@@ -171,18 +175,22 @@ impl Scenario {
         observer: &mut dyn FnMut(&RevolutionReport) -> ControlFlow<()>,
     ) -> nsel_core::Result<Plan> {
         let initial = self.initial_state()?;
+        self.with_dynamics(|dynamics| {
+            plan_with(&initial, &self.target, &self.config, dynamics, observer)
+        })
+    }
+
+    /// Calls `f` with the scenario's `[dynamics]` execution model, built once.
+    ///
+    /// # Errors
+    /// As [`Scenario::plan`] when the model cannot be built, and those of `f`.
+    pub(crate) fn with_dynamics<T>(
+        &self,
+        f: impl FnOnce(&dyn nsel_core::plan::Dynamics) -> nsel_core::Result<T>,
+    ) -> nsel_core::Result<T> {
         match self.dynamics.model {
-            Model::TwoBody => plan_with(
-                &initial,
-                &self.target,
-                &self.config,
-                &TwoBody { mu: self.config.mu },
-                observer,
-            ),
-            Model::Perturbed => {
-                let flight = crate::propagate::perturbed_flight(self)?;
-                plan_with(&initial, &self.target, &self.config, &flight, observer)
-            }
+            Model::TwoBody => f(&TwoBody { mu: self.config.mu }),
+            Model::Perturbed => f(&crate::propagate::perturbed_flight(self)?),
         }
     }
 }
@@ -340,12 +348,14 @@ impl Builder {
             some => self.ranged("plan.min_burn_m_s", some, |x| x >= 0.0, "must be >= 0")?,
         };
         let dynamics = self.dynamics(file.dynamics.as_ref(), &spacecraft, epoch.is_some())?;
+        let errors = Errors::from_table(file.errors.as_ref(), &self.path)?;
         Ok(Scenario {
             name: file.name,
             epoch,
             spacecraft,
             dynamics,
             min_burn_m_s,
+            errors,
             initial,
             target,
             config,

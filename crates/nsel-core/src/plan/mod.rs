@@ -7,11 +7,13 @@
 //! * [`clarabel_backend`] (feature `clarabel`): the Clarabel back end, the reference;
 //! * [`mod@solve`]: the choice of back end, and [`solve_impulses`] for your own B;
 //! * [`flight`]: correction orbits planned from the executed state, executed exactly.
+//! * [`dispersion`]: navigation and execution errors for Monte Carlo runs, through the flight's seam.
 //!
 //! Everything but the Clarabel back end builds without `std` (`--no-default-features --features
 //! libm`), the whole planner included.
 
 pub mod control;
+pub mod dispersion;
 pub mod examples;
 pub mod flight;
 pub mod problem;

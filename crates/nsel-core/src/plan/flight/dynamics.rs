@@ -2,6 +2,7 @@
 //! [`Dynamics`] and never asks which one it is; [`TwoBody`] (exact Kepler motion, no_std) is the
 //! planner's own model, and nsel-sim implements the perturbed one.
 
+use crate::frames::{FrameVector, Hill};
 use crate::kepler::propagate_to_true_longitude;
 use crate::{CartesianState, Result};
 
@@ -32,6 +33,37 @@ pub trait Dynamics: Send + Sync {
         lambda_start: f64,
         lambda_target: f64,
     ) -> Result<(f64, CartesianState)>;
+
+    /// The velocity change the spacecraft receives for burn `index` (from 1) of correction orbit
+    /// `revolution` commanded as `commanded` (local radial / in-track / cross-track frame, m/s).
+    /// The default is the exact impulse; [`crate::plan::dispersion::Dispersed`] adds execution
+    /// errors.
+    fn execute_burn(
+        &self,
+        revolution: usize,
+        index: usize,
+        commanded: FrameVector<Hill>,
+    ) -> FrameVector<Hill> {
+        let _ = (revolution, index);
+        commanded
+    }
+
+    /// The state the planner sees at the start of correction orbit `revolution` when the flown
+    /// (true) state is `truth`. The default is the true state (perfect navigation).
+    ///
+    /// # Errors
+    /// A state the navigation model cannot handle.
+    fn estimate(&self, revolution: usize, truth: &CartesianState) -> Result<CartesianState> {
+        let _ = revolution;
+        Ok(*truth)
+    }
+
+    /// Whether a plan flown through this model is exactly the flight the planner predicts from
+    /// its estimate with the burns as commanded (true unless navigation or execution errors are
+    /// modelled). Shooting then takes its last prediction as the flight instead of flying again.
+    fn executes_as_planned(&self) -> bool {
+        true
+    }
 }
 
 /// Exact two-body (Kepler) motion with gravitational parameter `mu` (m^3/s^2): the model the

@@ -162,7 +162,17 @@ fn correction_orbit(
     dynamics: &dyn Dynamics,
 ) -> Result<RevolutionReport> {
     let mu = config.mu;
-    let start = unwrapped_elements(here, mu)?;
+    // The planner sees the estimate (the true state unless navigation errors are modelled).
+    // Feedback flies its one solve on the true trajectory; shooting iterates on predictions from
+    // the estimate with the burns as commanded, then flies the accepted plan on the truth (the same
+    // flight when the model executes as planned).
+    let estimate = Waypoint {
+        state: dynamics.estimate(revolution, &here.state)?,
+        ..*here
+    };
+    let predicting = config.strategy == Strategy::Shooting && !dynamics.executes_as_planned();
+    let from = if predicting { &estimate } else { &*here };
+    let start = unwrapped_elements(&estimate, mu)?;
     let b = control_matrix(&start, config.burn_spacing, mu)?;
     let longitudes = burn_longitudes(start.lambda, config.burn_spacing)?;
     let negligible = config.tolerance.rows();
@@ -176,7 +186,7 @@ fn correction_orbit(
         iterations += 1;
         leg.clear();
         let end = fly(
-            here,
+            from,
             revolution,
             &longitudes,
             &solution.dv,
@@ -184,12 +194,30 @@ fn correction_orbit(
             mu,
             config.min_radius,
             leg,
+            predicting,
         )?;
         let residual = target.error_from(&end.state.to_nonsingular(mu)?);
         let shooting = &config.shooting;
         let converged = residual[0].abs() < shooting.tol_a
             && residual.rows(1, 4).amax() < shooting.tol_elements;
         if config.strategy == Strategy::Feedback || converged {
+            let (end, residual) = if predicting {
+                leg.clear();
+                let end = fly(
+                    here,
+                    revolution,
+                    &longitudes,
+                    &solution.dv,
+                    dynamics,
+                    mu,
+                    config.min_radius,
+                    leg,
+                    false,
+                )?;
+                (end, target.error_from(&end.state.to_nonsingular(mu)?))
+            } else {
+                (end, residual)
+            };
             let report = RevolutionReport {
                 revolution,
                 t_start: here.t,

@@ -59,16 +59,19 @@ pub struct Burn {
     pub longitude: f64,
     /// Time since the start of the plan, s.
     pub t: f64,
-    /// Velocity change in the local radial / in-track / cross-track frame, m/s.
+    /// The velocity change the planner commanded, local radial / in-track / cross-track frame,
+    /// m/s (the solve's dv_j). Equal to `dv_local` unless execution errors are modelled.
+    pub commanded_local: FrameVector<Hill>,
+    /// The velocity change executed, in the local radial / in-track / cross-track frame, m/s.
     pub dv_local: FrameVector<Hill>,
-    /// The same velocity change in the inertial frame, m/s.
+    /// The executed velocity change in the inertial frame, m/s.
     pub dv_inertial: FrameVector<Inertial>,
     /// The inertial state just before the burn.
     pub state_before: CartesianState,
 }
 
 impl Burn {
-    /// Magnitude of the velocity change, m/s.
+    /// Magnitude of the executed velocity change, m/s.
     pub fn magnitude(&self) -> f64 {
         self.dv_local.norm()
     }

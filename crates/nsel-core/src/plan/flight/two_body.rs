@@ -20,7 +20,9 @@ pub(crate) struct Waypoint {
 
 /// Flies burns `dv` (local frame) at true longitudes `longitudes` from `start` through `dynamics`,
 /// appending the burns
-/// to `burns` (which the caller clears between tries), and returns where the orbit ends.
+/// to `burns` (which the caller clears between tries), and returns where the orbit ends. Each burn
+/// is executed as `dynamics` executes it ([`Dynamics::execute_burn`]), or exactly as commanded
+/// when `as_commanded` (a shooting prediction).
 ///
 /// # Errors
 /// [`Error::Escaped`] when a burn leaves the elliptic regime; [`Error::SubSurface`] when an orbit
@@ -35,12 +37,18 @@ pub(crate) fn fly(
     mu: f64,
     min_radius: f64,
     burns: &mut Vec<Burn>,
+    as_commanded: bool,
 ) -> Result<Waypoint> {
     let mut here = *start;
     for (j, (&longitude, dv)) in longitudes.iter().zip(dv).enumerate() {
         let (t, before) =
             dynamics.coast_to_true_longitude(&here.state, here.t, here.longitude, longitude)?;
-        let dv_local = FrameVector::<Hill>::new(dv[0], dv[1], dv[2]);
+        let commanded_local = FrameVector::<Hill>::new(dv[0], dv[1], dv[2]);
+        let dv_local = if as_commanded {
+            commanded_local
+        } else {
+            dynamics.execute_burn(revolution, j + 1, commanded_local)
+        };
         let dv_inertial = HillFrame::of(&before)?.to_inertial(dv_local);
         let after = before.with_impulse(dv_inertial);
         let current = after
@@ -57,6 +65,7 @@ pub(crate) fn fly(
             index: j + 1,
             longitude,
             t: here.t,
+            commanded_local,
             dv_local,
             dv_inertial,
             state_before: before,
