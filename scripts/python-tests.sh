@@ -13,8 +13,8 @@ if [ ! -x .venv/bin/python ]; then
 fi
 PY=.venv/bin/python
 
-echo "== pip install maturin numpy pytest mypy matplotlib"
-"$PY" -m pip install -q maturin numpy pytest mypy matplotlib
+echo "== pip install maturin numpy pytest mypy matplotlib dask[distributed]"
+"$PY" -m pip install -q maturin numpy pytest mypy matplotlib "dask[distributed]"
 
 echo "== pip install ./crates/nsel-py (maturin, release build)"
 "$PY" -m pip install ./crates/nsel-py

@@ -6,6 +6,7 @@
 #![forbid(unsafe_code)]
 
 mod drift_output;
+mod montecarlo;
 mod output;
 mod plot;
 
@@ -34,6 +35,9 @@ enum Command {
     /// Free drift of the scenario's initial state (no burns) through its `[dynamics]` model, with
     /// the sub-satellite point and the elements at each sample. Needs the scenario's epoch.
     Propagate(PropagateArgs),
+    /// A dispersed Monte Carlo of the scenario (its `[errors]` table) on a local pool of threads:
+    /// the summary of total dv and final errors (table, json) or one row per run (csv).
+    Montecarlo(montecarlo::MonteCarloArgs),
 }
 
 #[derive(clap::Args, Debug)]
@@ -110,7 +114,7 @@ struct ValidateArgs {
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-enum Format {
+pub(crate) enum Format {
     /// A readable table.
     Table,
     /// The JSON report.
@@ -142,10 +146,11 @@ enum SolverArg {
 }
 
 /// A failure with its exit code; the message is printed on one line to stderr.
-struct Failure {
-    code: u8,
-    message: String,
+pub(crate) struct Failure {
+    pub(crate) code: u8,
+    pub(crate) message: String,
 }
+
 
 impl From<ScenarioError> for Failure {
     fn from(e: ScenarioError) -> Self {
@@ -190,6 +195,7 @@ fn main() -> ExitCode {
         Command::Plan(args) => run_plan(&args),
         Command::Validate(args) => run_validate(&args),
         Command::Propagate(args) => run_propagate(&args),
+        Command::Montecarlo(args) => montecarlo::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -378,7 +384,7 @@ fn run_validate(args: &ValidateArgs) -> Result<(), Failure> {
     emit(args.output.as_deref(), &text)
 }
 
-fn emit(path: Option<&Path>, text: &str) -> Result<(), Failure> {
+pub(crate) fn emit(path: Option<&Path>, text: &str) -> Result<(), Failure> {
     match path {
         None => {
             use std::io::Write;

@@ -10,6 +10,7 @@
 #![allow(rustdoc::broken_intra_doc_links)]
 
 mod arrays;
+mod batch;
 mod elements;
 mod errors;
 mod linear;
@@ -39,6 +40,7 @@ fn nsel_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(linear::linear_map_accuracy, m)?)?;
     m.add_function(wrap_pyfunction!(planning::plan, m)?)?;
     m.add_function(wrap_pyfunction!(planning::solve_impulses, m)?)?;
+    m.add_function(wrap_pyfunction!(batch::monte_carlo_chunk, m)?)?;
     m.add_class::<planning::PyScenario>()?;
     m.add_class::<planning::PyPlan>()?;
     m.add_class::<linear::PyAccuracyReport>()?;

@@ -129,7 +129,7 @@ fn state_out<'py>(py: Python<'py>, s: &CartesianState) -> StateArrays<'py> {
 ///     Any invalid argument.
 #[pyclass(frozen, module = "nsel", name = "Scenario")]
 pub(crate) struct PyScenario {
-    inner: Scenario,
+    pub(crate) inner: Scenario,
 }
 
 impl PyScenario {
@@ -213,6 +213,7 @@ impl PyScenario {
                 },
                 dynamics: nsel_scenario::Dynamics::default(),
                 min_burn_m_s: DEFAULT_MIN_BURN_M_S,
+                errors: nsel_scenario::Errors::default(),
                 initial: Initial::Classical(initial),
                 target,
                 config,
@@ -305,6 +306,12 @@ impl PyScenario {
     #[getter]
     fn name(&self) -> Option<String> {
         self.inner.name.clone()
+    }
+
+    /// The seed of the scenario's `[errors]` table (0 without one), for `nsel.batch.monte_carlo`.
+    #[getter]
+    fn errors_seed(&self) -> u64 {
+        self.inner.errors.seed
     }
 
     /// Gravitational parameter, m^3/s^2.

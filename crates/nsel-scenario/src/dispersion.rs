@@ -90,6 +90,58 @@ pub struct MonteCarloRuns {
 /// Columns of the final error of a plan.
 const COLUMNS: usize = 5;
 
+/// The names of the summarised quantities, with units: total dv, then the final errors.
+pub const SUMMARY_NAMES: [&str; 1 + COLUMNS] = [
+    "total_dv (m/s)",
+    "error a (m)",
+    "error xi",
+    "error eta",
+    "error zeta",
+    "error psi",
+];
+
+/// Statistics of one quantity over the runs that succeeded.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Statistic {
+    /// The quantity, with its unit ([`SUMMARY_NAMES`]).
+    pub name: &'static str,
+    /// Mean, over the runs that succeeded.
+    pub mean: f64,
+    /// Standard deviation (population, ddof = 0).
+    pub sigma: f64,
+    /// 99th percentile of |x| (linear interpolation between order statistics, numpy's default).
+    pub p99: f64,
+    /// Largest |x|.
+    pub worst: f64,
+}
+
+impl Statistic {
+    /// The statistics of `values` (NaN for none).
+    fn of(name: &'static str, values: &[f64]) -> Self {
+        let n = values.len() as f64;
+        let mean = values.iter().sum::<f64>() / n;
+        let sigma = (values.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n).sqrt();
+        let mut abs: Vec<f64> = values.iter().map(|x| x.abs()).collect();
+        abs.sort_by(f64::total_cmp);
+        let p99 = match abs.len() {
+            0 => f64::NAN,
+            len => {
+                let rank = 0.99 * (len - 1) as f64;
+                let (lo, frac) = (rank.floor() as usize, rank - rank.floor());
+                let hi = (lo + 1).min(len - 1);
+                abs[lo] + (abs[hi] - abs[lo]) * frac
+            }
+        };
+        Self {
+            name,
+            mean,
+            sigma,
+            p99,
+            worst: abs.last().copied().unwrap_or(f64::NAN),
+        }
+    }
+}
+
 impl MonteCarloRuns {
     fn new(start: u64, count: usize) -> Self {
         Self {
@@ -115,6 +167,25 @@ impl MonteCarloRuns {
     /// Number of failed runs.
     pub fn failures(&self) -> usize {
         self.error.iter().filter(|e| !e.is_empty()).count()
+    }
+
+    /// Statistics of the total dv and of each final error over the runs that succeeded.
+    pub fn summary(&self) -> Vec<Statistic> {
+        let ok: Vec<usize> = (0..self.len()).filter(|&k| self.error[k].is_empty()).collect();
+        SUMMARY_NAMES
+            .iter()
+            .enumerate()
+            .map(|(column, name)| {
+                let values: Vec<f64> = ok
+                    .iter()
+                    .map(|&k| match column {
+                        0 => self.total_dv[k],
+                        c => self.final_error[k * self.columns + c - 1],
+                    })
+                    .collect();
+                Statistic::of(name, &values)
+            })
+            .collect()
     }
 
     fn push(&mut self, outcome: nsel_core::Result<Plan>) {
@@ -248,4 +319,41 @@ impl Scenario {
         self.with_dynamics(pool)
             .unwrap_or_else(|_| self.monte_carlo_chunk(seed, 0, runs))
     }
+}
+
+/// The JSON report of a Monte Carlo of `scenario`: its settings, the summary and, per run, the
+/// total dv, convergence and error message (failed runs have `null` numbers).
+pub fn monte_carlo_json(scenario: &Scenario, seed: u64, runs: &MonteCarloRuns) -> String {
+    let number = |x: f64| {
+        if x.is_finite() {
+            serde_json::json!(x)
+        } else {
+            serde_json::Value::Null
+        }
+    };
+    let sigmas = &scenario.errors.sigmas;
+    serde_json::json!({
+        "scenario": scenario.name,
+        "runs": runs.len(),
+        "seed": seed,
+        "errors": {
+            "dv_magnitude_sigma": sigmas.dv_magnitude_sigma,
+            "dv_pointing_sigma_deg": sigmas.dv_pointing_sigma.to_degrees(),
+            "position_sigma_m": sigmas.position_sigma,
+            "velocity_sigma_m_s": sigmas.velocity_sigma,
+        },
+        "failures": runs.failures(),
+        "converged": runs.converged.iter().filter(|&&c| c).count(),
+        "summary": runs.summary().iter().map(|s| serde_json::json!({
+            "name": s.name,
+            "mean": number(s.mean),
+            "sigma": number(s.sigma),
+            "p99_abs": number(s.p99),
+            "worst_abs": number(s.worst),
+        })).collect::<Vec<_>>(),
+        "total_dv_m_s": runs.total_dv.iter().map(|&x| number(x)).collect::<Vec<_>>(),
+        "run_converged": runs.converged,
+        "run_error": runs.error,
+    })
+    .to_string()
 }

@@ -17,7 +17,7 @@ pub mod report;
 mod scenario;
 mod spacecraft;
 
-pub use dispersion::{Errors, MonteCarloRuns};
+pub use dispersion::{Errors, MonteCarloRuns, SUMMARY_NAMES, Statistic, monte_carlo_json};
 pub use dynamics::{Dynamics, MAX_GRAVITY_DEGREE, Model};
 pub use error::ScenarioError;
 pub use nsel_ccsds::{Epoch, TimeSystem};
