@@ -151,7 +151,6 @@ pub(crate) struct Failure {
     pub(crate) message: String,
 }
 
-
 impl From<ScenarioError> for Failure {
     fn from(e: ScenarioError) -> Self {
         let code = if e.is_missing_file() {

@@ -44,8 +44,14 @@ fn executed_errors_have_the_input_sigmas() {
         "magnitude sigma {sigma_m:.6} (input 0.01), pointing sigma {:.5} deg (input 0.5)",
         sigma_p.to_degrees()
     );
-    assert!((sigma_m / 0.01 - 1.0).abs() < 0.05, "magnitude sigma {sigma_m}");
-    assert!(mean_m.abs() < 3.0 * 0.01 / nf.sqrt() + 1e-12, "mean {mean_m}");
+    assert!(
+        (sigma_m / 0.01 - 1.0).abs() < 0.05,
+        "magnitude sigma {sigma_m}"
+    );
+    assert!(
+        mean_m.abs() < 3.0 * 0.01 / nf.sqrt() + 1e-12,
+        "mean {mean_m}"
+    );
     assert!(
         (sigma_p / errors.dv_pointing_sigma - 1.0).abs() < 0.05,
         "pointing sigma {sigma_p}"

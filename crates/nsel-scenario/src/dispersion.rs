@@ -43,7 +43,10 @@ impl Errors {
             Some(x) => Err(ScenarioError::Value {
                 path: path.to_path_buf(),
                 key: format!("errors.{key}"),
-                problem: format!("{} is out of range: a 1-sigma value, finite and >= 0", Num(x)),
+                problem: format!(
+                    "{} is out of range: a 1-sigma value, finite and >= 0",
+                    Num(x)
+                ),
             }),
         };
         let seed = match t.seed {
@@ -171,7 +174,9 @@ impl MonteCarloRuns {
 
     /// Statistics of the total dv and of each final error over the runs that succeeded.
     pub fn summary(&self) -> Vec<Statistic> {
-        let ok: Vec<usize> = (0..self.len()).filter(|&k| self.error[k].is_empty()).collect();
+        let ok: Vec<usize> = (0..self.len())
+            .filter(|&k| self.error[k].is_empty())
+            .collect();
         SUMMARY_NAMES
             .iter()
             .enumerate()
@@ -227,12 +232,7 @@ impl Scenario {
         self.with_dynamics(|model| self.fly_dispersed(model, seed, run))
     }
 
-    fn fly_dispersed(
-        &self,
-        model: &dyn Dynamics,
-        seed: u64,
-        run: u64,
-    ) -> nsel_core::Result<Plan> {
+    fn fly_dispersed(&self, model: &dyn Dynamics, seed: u64, run: u64) -> nsel_core::Result<Plan> {
         let dispersed = Dispersed {
             model,
             dispersion: Dispersion {

@@ -10,10 +10,7 @@ use nsel_scenario::{Errors, Scenario};
 fn example3(revolutions: usize, sigmas: ExecutionErrors) -> Scenario {
     let mut s = Scenario::paper_example(3).unwrap();
     s.config.revolutions = revolutions;
-    s.errors = Errors {
-        sigmas,
-        seed: 42,
-    };
+    s.errors = Errors { sigmas, seed: 42 };
     s
 }
 
@@ -86,7 +83,9 @@ fn feedback_corrects_the_dispersions() {
     };
     let (one, three) = (worst_a(1, burns_only), worst_a(3, burns_only));
     let (one_nav, three_nav) = (worst_a(1, issue_sigmas()), worst_a(3, issue_sigmas()));
-    println!("worst |da| (m): burn errors {one} -> {three}; with navigation {one_nav} -> {three_nav}");
+    println!(
+        "worst |da| (m): burn errors {one} -> {three}; with navigation {one_nav} -> {three_nav}"
+    );
     assert!(three < 1e-2 * one);
     assert!(three_nav < 0.2 * one_nav && three_nav > 10.0 * three);
     // Shooting plans on the estimate and flies the truth: it no longer lands exactly.
@@ -127,8 +126,16 @@ fn errors_table_is_read_and_checked() {
     assert_eq!(s.errors.seed, 42);
     assert_eq!(s.errors.sigmas.dv_pointing_sigma, 0.5_f64.to_radians());
     assert_eq!(s.errors.sigmas.position_sigma, 100.0);
-    let bad = Scenario::parse(&text("dv_magnitude_sigma = -0.1\n"), false, Path::new("mc.toml"));
-    assert!(bad.unwrap_err().to_string().contains("errors.dv_magnitude_sigma"));
+    let bad = Scenario::parse(
+        &text("dv_magnitude_sigma = -0.1\n"),
+        false,
+        Path::new("mc.toml"),
+    );
+    assert!(
+        bad.unwrap_err()
+            .to_string()
+            .contains("errors.dv_magnitude_sigma")
+    );
     let bad = Scenario::parse(&text("seed = -1\n"), false, Path::new("mc.toml"));
     assert!(bad.unwrap_err().to_string().contains("errors.seed"));
     let bad = Scenario::parse(&text("sigma = 1\n"), false, Path::new("mc.toml"));
