@@ -69,7 +69,8 @@ def test_zero_sigmas_reproduce_the_plan() -> None:
     plan = scenario.plan()
     result = monte_carlo(scenario, 3)
     assert np.all(result.total_dv == plan.total_dv)
-    assert np.all(result.final_error_nonsingular == plan.final_error_nonsingular)
+    expected = np.array(list(plan.final_error_nonsingular.values()))
+    assert np.all(result.final_error_nonsingular == expected)
 
 
 def test_failures_are_counted_not_raised(tmp_path: Path) -> None:
