@@ -1,7 +1,7 @@
 """Throughput of dispersed Monte Carlo runs (issue #18): plans per second for 1 and 2 workers on
 the local process pool (nsel.batch, client=None), on a Dask LocalCluster, and on the Rust
 thread pool of `nsel montecarlo`, for 10^4 one-orbit plans of Example 3 with the dispersions of
-examples/scenarios/example3-montecarlo.toml. A benchmark, not a test: the numbers depend on the
+examples/montecarlo/example3-one-orbit.toml. A benchmark, not a test: the numbers depend on the
 machine and its load.
 
     .venv/bin/python benches/montecarlo.py [--runs 10000]
@@ -21,7 +21,7 @@ import nsel
 import nsel.batch
 
 REPO = Path(__file__).resolve().parents[1]
-SCENARIO = REPO / "examples" / "scenarios" / "example3-montecarlo.toml"
+SCENARIO = REPO / "examples" / "montecarlo" / "example3-one-orbit.toml"
 
 
 def rate(runs: int, seconds: float) -> str:

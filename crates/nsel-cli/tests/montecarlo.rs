@@ -6,7 +6,7 @@ use std::process::Command;
 
 fn montecarlo(args: &[&str]) -> (i32, String, String) {
     let scenario = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples/scenarios/example3-montecarlo.toml");
+        .join("../../examples/montecarlo/example3-one-orbit.toml");
     let out = Command::new(env!("CARGO_BIN_EXE_nsel"))
         .arg("montecarlo")
         .arg(scenario)

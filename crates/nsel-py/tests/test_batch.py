@@ -15,7 +15,7 @@ import nsel.batch
 from nsel.batch import MonteCarloResult, monte_carlo, plan_many
 
 SCENARIOS = Path(__file__).resolve().parents[3] / "examples" / "scenarios"
-DISPERSED = SCENARIOS / "example3-montecarlo.toml"
+DISPERSED = SCENARIOS.parent / "montecarlo" / "example3-one-orbit.toml"
 RUNS = 2000
 
 
