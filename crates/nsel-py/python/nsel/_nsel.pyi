@@ -40,6 +40,7 @@ __all__ = [
     "hill_map",
     "hill_state",
     "linear_map_accuracy",
+    "monte_carlo_chunk",
     "nonsingular_from_cartesian",
     "nonsingular_from_classical",
     "plan",

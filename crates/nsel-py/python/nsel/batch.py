@@ -14,6 +14,7 @@ arrays.
 
 from __future__ import annotations
 
+import importlib
 import os
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
@@ -148,10 +149,11 @@ def _progress(iterable: Iterable[Any], total: int, enabled: bool) -> Iterable[An
     if not enabled:
         return iterable
     try:
-        from tqdm import tqdm
+        tqdm = importlib.import_module("tqdm").tqdm
     except ImportError:
         return iterable
-    return tqdm(iterable, total=total, unit="chunk")
+    bar: Iterable[Any] = tqdm(iterable, total=total, unit="chunk")
+    return bar
 
 
 def plan_many(scenarios: Sequence[Scenario], client: Any = None) -> list[Plan | NselError]:
