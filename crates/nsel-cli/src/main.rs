@@ -6,6 +6,7 @@
 #![forbid(unsafe_code)]
 
 mod drift_output;
+mod montecarlo;
 mod output;
 mod plot;
 mod station;
@@ -38,6 +39,9 @@ enum Command {
     /// A station-keeping campaign in the perturbed environment: maneuver cycles that keep the
     /// satellite in its longitude/latitude box (the scenario's [station] table).
     StationKeep(station::StationArgs),
+    /// A dispersed Monte Carlo of the scenario (its `[errors]` table) on a local pool of threads:
+    /// the summary of total dv and final errors (table, json) or one row per run (csv).
+    Montecarlo(montecarlo::MonteCarloArgs),
 }
 
 #[derive(clap::Args, Debug)]
@@ -195,6 +199,7 @@ fn main() -> ExitCode {
         Command::Validate(args) => run_validate(&args),
         Command::Propagate(args) => run_propagate(&args),
         Command::StationKeep(args) => station::run_station(&args),
+        Command::Montecarlo(args) => montecarlo::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

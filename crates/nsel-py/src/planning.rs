@@ -186,7 +186,7 @@ fn phased(
 ///     Any invalid argument.
 #[pyclass(frozen, module = "nsel", name = "Scenario")]
 pub(crate) struct PyScenario {
-    inner: Scenario,
+    pub(crate) inner: Scenario,
 }
 
 impl PyScenario {
@@ -280,6 +280,7 @@ impl PyScenario {
             spacecraft,
             dynamics: dynamics.map_or_else(nsel_scenario::Dynamics::default, |d| d.inner),
             min_burn_m_s: DEFAULT_MIN_BURN_M_S,
+            errors: nsel_scenario::Errors::default(),
             initial: Initial::Classical(initial),
             target,
             config,
@@ -380,6 +381,12 @@ impl PyScenario {
     #[getter]
     fn name(&self) -> Option<String> {
         self.inner.name.clone()
+    }
+
+    /// The seed of the scenario's `[errors]` table (0 without one), for `nsel.batch.monte_carlo`.
+    #[getter]
+    fn errors_seed(&self) -> u64 {
+        self.inner.errors.seed
     }
 
     /// Gravitational parameter, m^3/s^2.

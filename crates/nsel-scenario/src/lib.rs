@@ -6,6 +6,7 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+mod dispersion;
 mod dynamics;
 mod epoch_serde;
 mod error;
@@ -18,6 +19,7 @@ mod scenario;
 mod spacecraft;
 pub mod station;
 
+pub use dispersion::{Errors, MonteCarloRuns, SUMMARY_NAMES, Statistic, monte_carlo_json};
 pub use dynamics::{Dynamics, MAX_GRAVITY_DEGREE, Model};
 pub use error::ScenarioError;
 pub use nsel_ccsds::{Epoch, TimeSystem};

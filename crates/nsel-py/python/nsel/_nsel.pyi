@@ -40,6 +40,7 @@ __all__ = [
     "hill_map",
     "hill_state",
     "linear_map_accuracy",
+    "monte_carlo_chunk",
     "nonsingular_from_cartesian",
     "nonsingular_from_classical",
     "plan",
@@ -164,6 +165,8 @@ class Scenario:
     def _from_bytes(data: bytes) -> Scenario: ...
     @property
     def name(self) -> str | None: ...
+    @property
+    def errors_seed(self) -> int: ...
     @property
     def mu(self) -> float: ...
     @property
@@ -307,6 +310,11 @@ class Opm:
 
 def read_opm(path: str | PathLike[str]) -> Opm: ...
 def solve_impulses(b: ArrayLike, de: ArrayLike, solver: _Solver = "structured") -> tuple[_F64, float, float]: ...
+
+# Monte Carlo (nsel.batch spreads the chunks over a process pool or Dask).
+def monte_carlo_chunk(
+    scenario: Scenario, start: int, count: int, seed: int | None = None
+) -> tuple[_F64, _F64, NDArray[np.bool_], list[str]]: ...
 
 # Free drift.
 @final

@@ -78,7 +78,16 @@ pub(crate) fn fly_horizon(
             Strategy::Feedback => 1,
             Strategy::Shooting => remaining,
         };
-        let start = unwrapped_elements(here, mu)?;
+        // As in a correction orbit: plan on the estimate; shooting predicts from it with the burns as
+        // commanded when the model does not execute them so, then flies the accepted plan on the
+        // truth.
+        let estimate = Waypoint {
+            state: dynamics.estimate(first, &here.state)?,
+            ..*here
+        };
+        let predicting = config.strategy == Strategy::Shooting && !dynamics.executes_as_planned();
+        let from = if predicting { estimate } else { *here };
+        let start = unwrapped_elements(&estimate, mu)?;
         let horizon = horizon_matrix(&start, config.burn_spacing, remaining, mu)?;
         let per_orbit = horizon.longitudes.len() / remaining;
         let mut commanded = Vector6::zeros();
@@ -87,6 +96,33 @@ pub(crate) fn fly_horizon(
             .copy_from(&target.error_from(&start));
         let l_target = l0 + target.elements().mean_motion(mu) * (here.t + horizon.duration());
         commanded[PHASE_ROW] = wrap_pi(l_target - horizon.free_mean_longitude);
+        // Flies the first `flown` revolutions of the horizon from `from`, keeping each one's end.
+        let fly_leg = |from: &Waypoint,
+                       dv: &[[f64; 3]],
+                       as_commanded: bool,
+                       leg: &mut Vec<Burn>,
+                       ends: &mut Vec<Waypoint>|
+         -> Result<Waypoint> {
+            leg.clear();
+            ends.clear();
+            let mut end = *from;
+            for k in 0..flown {
+                let slots = k * per_orbit..(k + 1) * per_orbit;
+                end = fly(
+                    &end,
+                    first + k,
+                    &horizon.longitudes[slots.clone()],
+                    &dv[slots],
+                    dynamics,
+                    mu,
+                    config.min_radius,
+                    leg,
+                    as_commanded,
+                )?;
+                ends.push(end);
+            }
+            Ok(end)
+        };
         let shot = shoot(
             &horizon.b,
             commanded,
@@ -94,26 +130,15 @@ pub(crate) fn fly_horizon(
             config,
             target.a(),
             |dv| {
-                leg.clear();
-                ends.clear();
-                let mut end = *here;
-                for k in 0..flown {
-                    let slots = k * per_orbit..(k + 1) * per_orbit;
-                    end = fly(
-                        &end,
-                        first + k,
-                        &horizon.longitudes[slots.clone()],
-                        &dv[slots],
-                        dynamics,
-                        mu,
-                        config.min_radius,
-                        &mut leg,
-                    )?;
-                    ends.push(end);
-                }
+                let end = fly_leg(&from, dv, predicting, &mut leg, &mut ends)?;
                 Ok((end, residual6(target, l0, &end, mu)?))
             },
         )?;
+        let end = if predicting {
+            fly_leg(here, &shot.solution.dv, false, &mut leg, &mut ends)?
+        } else {
+            shot.end
+        };
         let horizon_cost = shot.solution.cost;
         let mut t_start = here.t;
         for (k, end) in ends.iter().enumerate() {
@@ -135,7 +160,7 @@ pub(crate) fn fly_horizon(
             revolutions.push(report);
         }
         burns.append(&mut leg);
-        *here = shot.end;
+        *here = end;
     }
     Ok(())
 }

@@ -160,7 +160,17 @@ fn correction_orbit(
     dynamics: &dyn Dynamics,
 ) -> Result<RevolutionReport> {
     let mu = config.mu;
-    let start = unwrapped_elements(here, mu)?;
+    // The planner sees the estimate (the true state unless navigation errors are modelled).
+    // Feedback flies its one solve on the true trajectory; shooting iterates on predictions from
+    // the estimate with the burns as commanded, then flies the accepted plan on the truth (the same
+    // flight when the model executes as planned).
+    let estimate = Waypoint {
+        state: dynamics.estimate(revolution, &here.state)?,
+        ..*here
+    };
+    let predicting = config.strategy == Strategy::Shooting && !dynamics.executes_as_planned();
+    let from = if predicting { &estimate } else { &*here };
+    let start = unwrapped_elements(&estimate, mu)?;
     let b = control_matrix(&start, config.burn_spacing, mu)?;
     let longitudes = burn_longitudes(start.lambda, config.burn_spacing)?;
     let negligible = config.tolerance.rows();
@@ -168,7 +178,7 @@ fn correction_orbit(
     let shot = shoot(&b, commanded, &negligible, config, target.a(), |dv| {
         leg.clear();
         let end = fly(
-            here,
+            from,
             revolution,
             &longitudes,
             dv,
@@ -176,17 +186,35 @@ fn correction_orbit(
             mu,
             config.min_radius,
             leg,
+            predicting,
         )?;
         Ok((end, target.error_from(&end.state.to_nonsingular(mu)?)))
     })?;
+    let (end, residual) = if predicting {
+        leg.clear();
+        let end = fly(
+            here,
+            revolution,
+            &longitudes,
+            &shot.solution.dv,
+            dynamics,
+            mu,
+            config.min_radius,
+            leg,
+            false,
+        )?;
+        (end, target.error_from(&end.state.to_nonsingular(mu)?))
+    } else {
+        (shot.end, shot.residual)
+    };
     let report = RevolutionReport {
         revolution,
         t_start: here.t,
         commanded: shot.commanded.into(),
         solution: shot.solution,
         shooting_iterations: shot.iterations,
-        residual: shot.residual.into(),
+        residual: residual.into(),
     };
-    *here = shot.end;
+    *here = end;
     Ok(report)
 }
