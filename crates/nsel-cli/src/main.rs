@@ -84,6 +84,12 @@ struct PlanArgs {
     /// Override the scenario's SOCP solver.
     #[arg(long, value_enum)]
     solver: Option<SolverArg>,
+    /// Cap on every burn's |dv|, m/s (overrides `[limits] max_dv_per_burn_m_s`).
+    #[arg(long, value_name = "M_S")]
+    max_dv_per_burn: Option<f64>,
+    /// The thrust axes burns may use, letters of "rtn" (overrides `[limits] axes`), e.g. `tn`.
+    #[arg(long, value_name = "AXES")]
+    axes: Option<String>,
     /// OEM sample step, s (with --format oem).
     #[arg(long, default_value_t = 600.0, value_name = "S")]
     step_s: f64,
@@ -167,6 +173,7 @@ fn core_failure(origin: &str, e: nsel_core::Error) -> Failure {
     use nsel_core::Error as E;
     let code = match e {
         E::Infeasible { .. }
+        | E::Limited { .. }
         | E::Unreachable { .. }
         | E::Solver { .. }
         | E::SolverSetup { .. }
@@ -226,6 +233,18 @@ fn run_plan(args: &PlanArgs) -> Result<(), Failure> {
             SolverArg::Clarabel => SolverKind::Clarabel,
         });
     }
+    if let Some(u) = args.max_dv_per_burn {
+        scenario.config.limits.max_dv_per_burn = Some(u);
+    }
+    if let Some(a) = &args.axes {
+        scenario.config.limits.axes = nsel_core::plan::Axes::parse(a)
+            .map_err(|e| core_failure("--axes", e))?;
+    }
+    scenario
+        .config
+        .limits
+        .validate()
+        .map_err(|e| core_failure("--max-dv-per-burn", e))?;
     let plan = scenario.plan().map_err(|e| core_failure(&origin, e))?;
     let text = match args.format {
         Format::Table => {

@@ -25,6 +25,9 @@ pub fn plan_table(scenario: &Scenario, plan: &Plan) -> Result<String> {
         config.burn_spacing.to_degrees(),
         plan.revolutions.len()
     );
+    if let Some(line) = limits_line(&config.limits) {
+        let _ = writeln!(s, "{line}\n");
+    }
     let _ = writeln!(
         s,
         "{:>4}  {:>16}  {:>18}  {:>10}  {:>8}  {:>10}  {:>8}",
@@ -56,13 +59,21 @@ pub fn plan_table(scenario: &Scenario, plan: &Plan) -> Result<String> {
         "\ntotal dv: {total:.9} m/s (certified lower bound {:.9} m/s)\n",
         plan.total_lower_bound()
     );
+    let propellant = scenario.spacecraft.propellant_kg(plan);
+    if let Some(p) = &propellant {
+        let _ = writeln!(
+            s,
+            "propellant: {:.6} kg (rocket equation, burn by burn)\n",
+            p.iter().sum::<f64>()
+        );
+    }
     let threshold = NEGLIGIBLE * total;
     let shown: Vec<_> = plan
         .burns
         .iter()
         .filter(|b| b.magnitude() > threshold)
         .collect();
-    let _ = writeln!(
+    let _ = write!(
         s,
         "{:>4}  {:>4}  {:>15}  {:>12}  {:>13}  {:>13}  {:>13}  {:>12}",
         "rev",
@@ -74,9 +85,17 @@ pub fn plan_table(scenario: &Scenario, plan: &Plan) -> Result<String> {
         "dv_c (m/s)",
         "|dv| (m/s)"
     );
-    for b in &shown {
+    if propellant.is_some() {
+        let _ = write!(s, "  {:>16}", "propellant (kg)");
+    }
+    let limited = !config.limits.is_none();
+    let _ = writeln!(s, "{}", if limited { "  at cap" } else { "" });
+    for (k, b) in plan.burns.iter().enumerate() {
+        if b.magnitude() <= threshold {
+            continue;
+        }
         let [r, i, c] = b.dv_local.to_array();
-        let _ = writeln!(
+        let _ = write!(
             s,
             "{:>4}  {:>4}  {:>15.3}  {:>12.3}  {:>13.6}  {:>13.6}  {:>13.6}  {:>12.6}",
             b.revolution,
@@ -88,6 +107,11 @@ pub fn plan_table(scenario: &Scenario, plan: &Plan) -> Result<String> {
             c,
             b.magnitude()
         );
+        if let Some(p) = &propellant {
+            let _ = write!(s, "  {:>16.6}", p[k]);
+        }
+        let caps = config.limits.caps_reached(&[r, i, c]);
+        let _ = writeln!(s, "{}", if caps.is_empty() { String::new() } else { format!("  {}", caps.join(",")) });
     }
     let hidden = plan.burns.len() - shown.len();
     if hidden > 0 {
@@ -122,6 +146,35 @@ pub fn plan_table(scenario: &Scenario, plan: &Plan) -> Result<String> {
         );
     }
     Ok(s)
+}
+
+/// The active limits in one line, or None without limits.
+fn limits_line(limits: &nsel_core::plan::Limits) -> Option<String> {
+    if limits.is_none() {
+        return None;
+    }
+    let mut parts = Vec::new();
+    if let Some(u) = limits.max_dv_per_burn {
+        parts.push(format!("max_dv_per_burn_m_s = {u}"));
+    }
+    if !limits.axes.is_all() {
+        parts.push(format!("axes = {}", limits.axes.letters()));
+    }
+    for (k, u) in limits.axis_max.iter().enumerate() {
+        if let Some(u) = u {
+            parts.push(format!("axis_max_m_s.{} = {u}", ["r", "t", "n"][k]));
+        }
+    }
+    if !limits.windows.is_always() {
+        let w: Vec<String> = limits
+            .windows
+            .spans()
+            .iter()
+            .map(|w| format!("[{}, {}]", w[0].to_degrees(), w[1].to_degrees()))
+            .collect();
+        parts.push(format!("windows_deg = {}", w.join(", ")));
+    }
+    Some(format!("limits: {}", parts.join("; ")))
 }
 
 /// One CSV row per burn, with units in the header.

@@ -145,6 +145,30 @@ pub enum Error {
         /// Relative distance of the requested change from the reachable set.
         residual: f64,
     },
+    /// The element change cannot be made within the operational limits of
+    /// [`crate::plan::limits`]: `limit` names the one that binds (its scenario key).
+    #[error(
+        "infeasible under the limits: {limit}{cap} binds{min}{horizon}; evidence: {evidence}",
+        cap = cap_m_s.map(|u| alloc::format!(" = {} m/s", Num(u))).unwrap_or_default(),
+        min = min_feasible_cap_m_s
+            .map(|u| alloc::format!("; the smallest feasible cap is {} m/s", Num(u)))
+            .unwrap_or_default(),
+        horizon = horizon_hint(*cap_m_s, *min_feasible_cap_m_s, *revolutions)
+    )]
+    Limited {
+        /// The scenario key of the binding limit (`max_dv_per_burn_m_s`, `axes`, `windows_deg`,
+        /// `axis_max_m_s`).
+        limit: &'static str,
+        /// The cap that binds, m/s, for a cap.
+        cap_m_s: Option<f64>,
+        /// The smallest feasible per-burn cap under the other limits, m/s (certified to within
+        /// the solver tolerance by [`crate::plan::limits::min_feasible_cap`]), for a cap.
+        min_feasible_cap_m_s: Option<f64>,
+        /// The revolutions of the plan's horizon, for the hint on spreading the change.
+        revolutions: Option<usize>,
+        /// What shows it.
+        evidence: LimitEvidence,
+    },
     /// The burns cannot move these elements at all (their rows of B are round-off: see
     /// [`crate::plan::problem`]), and a change of them was requested.
     #[error(
@@ -234,6 +258,94 @@ pub enum Error {
         /// The solver's status.
         status: SolverStatus,
     },
+}
+
+impl Error {
+    /// The error with the plan's horizon (its revolutions) filled in, for the hint of a
+    /// [`Error::Limited`] cap; any other error is returned as it is.
+    pub fn with_horizon(self, horizon: usize) -> Self {
+        match self {
+            Self::Limited {
+                limit,
+                cap_m_s,
+                min_feasible_cap_m_s,
+                evidence,
+                ..
+            } => Self::Limited {
+                limit,
+                cap_m_s,
+                min_feasible_cap_m_s,
+                revolutions: Some(horizon),
+                evidence,
+            },
+            other => other,
+        }
+    }
+}
+
+/// What shows that a problem is infeasible under its limits.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum LimitEvidence {
+    /// A dual ray p (one entry per row of B, caller's units) with `sum_j ||B_j^T p|| <= 1` and
+    /// `p . de` above the cap: no plan within the cap exists (Cauchy-Schwarz, see
+    /// [`crate::plan::limits::min_feasible_cap`]).
+    DualRay {
+        /// The ray.
+        ray: alloc::vec::Vec<f64>,
+        /// `p . de`, m/s: a lower bound on every feasible cap.
+        bound_m_s: f64,
+    },
+    /// The change lies outside the range of the allowed burns and axes (relative residual).
+    Range {
+        /// Relative distance of de from the range.
+        residual: f64,
+    },
+    /// The conic solver's status.
+    Status(SolverStatus),
+}
+
+impl fmt::Display for LimitEvidence {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::DualRay { bound_m_s, .. } => write!(
+                f,
+                "a dual ray p with sum_j ||B_j^T p|| <= 1 and p.de = {} m/s above the cap",
+                Num(*bound_m_s)
+            ),
+            Self::Range { residual } => write!(
+                f,
+                "the change is outside the range of the allowed burns and axes (relative residual {residual:.3e})"
+            ),
+            Self::Status(s) => write!(f, "the solver status {s}"),
+        }
+    }
+}
+
+/// Whether spreading the change over the horizon's revolutions could help a binding cap: each
+/// orbit then needs about 1/revolutions of the change, so about 1/revolutions of the one-orbit
+/// smallest cap.
+fn horizon_hint(cap: Option<f64>, min: Option<f64>, revolutions: Option<usize>) -> alloc::string::String {
+    match (cap, min, revolutions) {
+        (Some(u), Some(m), Some(r)) if r > 1 => {
+            let spread = m / r as f64;
+            if spread <= u {
+                alloc::format!(
+                    "; spread over the {r} revolutions of the horizon, each orbit would need about {} m/s, within the cap: a whole-horizon plan could help (not yet available: the revolutions are planned one at a time)",
+                    Num(spread)
+                )
+            } else {
+                alloc::format!(
+                    "; even spread over the {r} revolutions each orbit would need about {} m/s, above the cap: raise the cap or plan more revolutions",
+                    Num(spread)
+                )
+            }
+        }
+        (Some(_), Some(_), _) => alloc::string::String::from(
+            "; raise the cap, or spread the change over more revolutions (about the smallest cap / revolutions per orbit)",
+        ),
+        _ => alloc::string::String::new(),
+    }
 }
 
 /// How a shooting iteration that reached its cap stopped.

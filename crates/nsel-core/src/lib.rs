@@ -36,7 +36,7 @@ pub mod plan;
 pub mod validation;
 
 pub use elements::{CartesianState, ClassicalElements, NonsingularElements};
-pub use error::{Error, Num, Result, ShootingStop, SolverStatus};
+pub use error::{Error, LimitEvidence, Num, Result, ShootingStop, SolverStatus};
 pub use frames::{FrameVector, Hill, HillFrame, HillState, Inertial};
 /// The linear-algebra crate of the public API (matrices such as B are `nalgebra` types).
 pub use nalgebra;

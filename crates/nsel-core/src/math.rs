@@ -25,11 +25,14 @@ mod imp {
     pub fn round(x: f64) -> f64 {
         x.round()
     }
+    pub fn ln(x: f64) -> f64 {
+        x.ln()
+    }
 }
 
 #[cfg(not(feature = "std"))]
 mod imp {
-    pub use libm::{atan2, cos, floor, hypot, round, sin, sqrt};
+    pub use libm::{atan2, cos, floor, hypot, log as ln, round, sin, sqrt};
 }
 
 pub(crate) use imp::*;

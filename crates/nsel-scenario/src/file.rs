@@ -15,6 +15,7 @@ pub(crate) struct ScenarioFile {
     pub plan: Option<PlanTable>,
     pub spacecraft: Option<SpacecraftTable>,
     pub dynamics: Option<DynamicsTable>,
+    pub limits: Option<LimitsTable>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -86,4 +87,13 @@ pub(crate) struct PlanTable {
     pub solver: Option<String>,
     pub min_radius_km: Option<f64>,
     pub min_burn_m_s: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct LimitsTable {
+    pub max_dv_per_burn_m_s: Option<f64>,
+    pub axes: Option<Vec<String>>,
+    pub axis_max_m_s: Option<std::collections::BTreeMap<String, f64>>,
+    pub windows_deg: Option<Vec<[f64; 2]>>,
 }

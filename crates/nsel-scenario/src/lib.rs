@@ -10,6 +10,7 @@ mod dynamics;
 mod epoch_serde;
 mod error;
 mod file;
+mod limits;
 pub mod messages;
 pub mod propagate;
 pub mod report;

@@ -38,6 +38,13 @@ pub struct PlanReport {
     pub total_dv_m_s: f64,
     /// Sum of the certified per-orbit lower bounds, m/s.
     pub total_lower_bound_m_s: f64,
+    /// Total propellant, kg, from `[spacecraft] mass_kg` and `isp_s` (rocket equation, burn by
+    /// burn); absent without them.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub propellant_kg: Option<f64>,
+    /// The active `[limits]`; absent without limits.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub limits: Option<LimitsJson>,
     /// One entry per correction orbit.
     pub revolutions: Vec<RevolutionJson>,
     /// Every burn, in order.
@@ -107,6 +114,44 @@ pub struct BurnJson {
     pub dv_eci_m_s: [f64; 3],
     /// |dv|, m/s.
     pub magnitude_m_s: f64,
+    /// The burn's propellant, kg; absent without `[spacecraft] mass_kg` and `isp_s`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub propellant_kg: Option<f64>,
+    /// The caps the burn sits at (`max_dv_per_burn_m_s`, or an axis `r`, `t`, `n` of
+    /// `axis_max_m_s`); absent when none.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub at_cap: Vec<&'static str>,
+}
+
+/// The active limits of a plan (`[limits]`), in the scenario's keys and units.
+#[derive(Debug, Serialize)]
+pub struct LimitsJson {
+    /// Cap on each burn's |dv|, m/s.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max_dv_per_burn_m_s: Option<f64>,
+    /// The allowed axes, e.g. "tn".
+    pub axes: String,
+    /// Caps on |dv| per axis, m/s (r, t, n; null where none).
+    pub axis_max_m_s: [Option<f64>; 3],
+    /// Burn windows in true longitude, deg (empty: always open).
+    pub windows_deg: Vec<[f64; 2]>,
+}
+
+impl LimitsJson {
+    /// The report of `limits`, or None without limits.
+    pub fn of(limits: &nsel_core::plan::Limits) -> Option<Self> {
+        (!limits.is_none()).then(|| Self {
+            max_dv_per_burn_m_s: limits.max_dv_per_burn,
+            axes: limits.axes.letters(),
+            axis_max_m_s: limits.axis_max,
+            windows_deg: limits
+                .windows
+                .spans()
+                .iter()
+                .map(|w| [w[0] * RAD_TO_DEG, w[1] * RAD_TO_DEG])
+                .collect(),
+        })
+    }
 }
 
 /// Final classical errors.
@@ -175,6 +220,7 @@ pub fn plan_report(scenario: &Scenario, plan: &Plan) -> nsel_core::Result<PlanRe
     let err = plan.final_error()?;
     let ns = plan.final_error_nonsingular();
     let config = &scenario.config;
+    let propellant = scenario.spacecraft.propellant_kg(plan);
     let utc = |t: f64| -> nsel_core::Result<Option<String>> {
         scenario
             .epoch
@@ -203,6 +249,8 @@ pub fn plan_report(scenario: &Scenario, plan: &Plan) -> nsel_core::Result<PlanRe
         },
         total_dv_m_s: plan.total_dv(),
         total_lower_bound_m_s: plan.total_lower_bound(),
+        propellant_kg: propellant.as_ref().map(|p| p.iter().sum()),
+        limits: LimitsJson::of(&config.limits),
         revolutions: plan
             .revolutions
             .iter()
@@ -221,7 +269,8 @@ pub fn plan_report(scenario: &Scenario, plan: &Plan) -> nsel_core::Result<PlanRe
         burns: plan
             .burns
             .iter()
-            .map(|b| {
+            .enumerate()
+            .map(|(k, b)| {
                 Ok(BurnJson {
                     revolution: b.revolution,
                     index: b.index,
@@ -231,6 +280,8 @@ pub fn plan_report(scenario: &Scenario, plan: &Plan) -> nsel_core::Result<PlanRe
                     dv_rtn_m_s: b.dv_local.to_array(),
                     dv_eci_m_s: b.dv_inertial.to_array(),
                     magnitude_m_s: b.magnitude(),
+                    propellant_kg: propellant.as_ref().map(|p| p[k]),
+                    at_cap: config.limits.caps_reached(&b.dv_local.to_array()),
                 })
             })
             .collect::<nsel_core::Result<_>>()?,

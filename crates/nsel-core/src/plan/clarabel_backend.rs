@@ -80,13 +80,36 @@ pub fn solve_clarabel<const M: usize>(
         return Ok(problem.zero_solution());
     }
     let program = problem.conic_program();
-    let mut outcome = solve_conic(&program, options)?;
+    let n = problem.burns();
+    solve_program(problem, &program, options, |x| {
+        (0..n)
+            .flat_map(|j| x[4 * j + 1..4 * j + 4].iter().copied())
+            .collect()
+    })
+    .map(|(solution, _)| solution)
+}
+
+/// Solves a conic program of `problem` (its own, or one with limits added) with Clarabel, as
+/// [`solve_clarabel`] describes; `primal` picks the 3N scaled burn components out of Clarabel's
+/// x. The first rows of the program must be the equality rows of
+/// [`ConicProgram::equality_rows`]. Returns the solution and Clarabel's multiplier p of the
+/// equality rows (equilibrated rows, before `finish` scales it into `||B_j^T p|| <= 1`).
+///
+/// # Errors
+/// As [`solve_clarabel`].
+pub(crate) fn solve_program<const M: usize>(
+    problem: &ImpulseProblem<M>,
+    program: &ConicProgram,
+    options: &ClarabelOptions,
+    primal: impl Fn(&[f64]) -> Vec<f64>,
+) -> Result<(ImpulseSolution, SVector<f64, M>)> {
+    let mut outcome = solve_conic(program, options)?;
     if outcome.2 == ClarabelStatus::AlmostSolved && !options.iterative_refinement {
         let refined = ClarabelOptions {
             iterative_refinement: true,
             ..*options
         };
-        outcome = solve_conic(&program, &refined)?;
+        outcome = solve_conic(program, &refined)?;
     }
     let (x, z, status, iterations) = outcome;
     let status = map_status(status);
@@ -99,10 +122,7 @@ pub fn solve_clarabel<const M: usize>(
         }
         _ => return Err(Error::Solver { status }),
     }
-    let n = problem.burns();
-    let v: Vec<f64> = (0..n)
-        .flat_map(|j| x[4 * j + 1..4 * j + 4].iter().copied())
-        .collect();
+    let v = primal(&x);
     // Clarabel's dual objective is -b.z; with b = (de', 0) the multiplier is p = -z over the
     // equality rows (zero on dropped rows).
     let mut p = SVector::<f64, M>::zeros();
@@ -116,7 +136,7 @@ pub fn solve_clarabel<const M: usize>(
     {
         return Err(Error::Solver { status });
     }
-    Ok(solution)
+    Ok((solution, p))
 }
 
 /// Runs Clarabel on a conic program; returns (x, z, status, iterations).
@@ -138,6 +158,7 @@ fn solve_conic(
         .map(|c| match *c {
             ConeSpec::Zero(d) => SupportedConeT::ZeroConeT(d),
             ConeSpec::SecondOrder(d) => SupportedConeT::SecondOrderConeT(d),
+            ConeSpec::NonNegative(d) => SupportedConeT::NonnegativeConeT(d),
         })
         .collect();
     let settings = DefaultSettingsBuilder::default()

@@ -5,6 +5,8 @@
 //!   its certificate, and its alloc-only conic formulation (no solver dependency);
 //! * [`structured`]: the structured active-set interior-point back end (no_std, the default);
 //! * [`clarabel_backend`] (feature `clarabel`): the Clarabel back end, the reference;
+//! * [`limits`]: operational limits (per-burn cap, axes, per-axis caps, windows) applied to the
+//!   problem, the smallest feasible cap, and their dispatch to the back ends;
 //! * [`mod@solve`]: the choice of back end, and [`solve_impulses`] for your own B;
 //! * [`flight`]: correction orbits planned from the executed state, executed exactly.
 //!
@@ -14,6 +16,7 @@
 pub mod control;
 pub mod examples;
 pub mod flight;
+pub mod limits;
 pub mod problem;
 pub mod rows;
 pub mod solve;
@@ -29,6 +32,7 @@ pub use flight::{
     RevolutionReport, ShootingOptions, Strategy, TargetTolerance, TwoBody, plan, plan_observed,
     plan_with,
 };
+pub use limits::{Axes, LimitedProblem, Limits, MinCap, Windows, min_feasible_cap};
 pub use problem::{ConeSpec, ConicProgram, ImpulseProblem, ImpulseSolution};
 pub use rows::{ELEMENT_NAMES, MAX_ROWS, RowSet};
 pub use solve::{SolverKind, SolverOptions, solve, solve_impulses};

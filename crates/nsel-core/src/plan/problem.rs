@@ -59,6 +59,8 @@ pub enum ConeSpec {
     Zero(usize),
     /// A second-order cone of dimension `dim`, ordered (t, x): `||x|| <= t`.
     SecondOrder(usize),
+    /// `dim` rows of the nonnegative orthant (`s >= 0`): the caps of [`crate::plan::limits`].
+    NonNegative(usize),
 }
 
 /// An alloc-only conic program `min q.x  s.t.  A x + s = b, s in K`, with A in compressed sparse

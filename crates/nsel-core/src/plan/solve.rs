@@ -137,6 +137,26 @@ pub fn solve_impulses(b: &DMatrix<f64>, de: &[f64], solver: SolverKind) -> Resul
             None,
         )
     }
+    by_rows(b, de, |m| match m {
+        1 => rows::<1>(b, de, solver),
+        2 => rows::<2>(b, de, solver),
+        3 => rows::<3>(b, de, solver),
+        4 => rows::<4>(b, de, solver),
+        5 => rows::<5>(b, de, solver),
+        _ => rows::<6>(b, de, solver),
+    })
+}
+
+/// Checks that de has one entry per row of B and that B has 1 to [`crate::plan::MAX_ROWS`] rows,
+/// then calls `f` with the row count (the caller picks its `M` from it).
+///
+/// # Errors
+/// [`crate::Error::Dimension`] for a mismatch or a row count out of range; then `f`'s.
+pub(crate) fn by_rows<T>(
+    b: &DMatrix<f64>,
+    de: &[f64],
+    f: impl FnOnce(usize) -> Result<T>,
+) -> Result<T> {
     if de.len() != b.nrows() {
         return Err(Error::Dimension {
             what: "entries of de (one per row of B)",
@@ -145,12 +165,7 @@ pub fn solve_impulses(b: &DMatrix<f64>, de: &[f64], solver: SolverKind) -> Resul
         });
     }
     match b.nrows() {
-        1 => rows::<1>(b, de, solver),
-        2 => rows::<2>(b, de, solver),
-        3 => rows::<3>(b, de, solver),
-        4 => rows::<4>(b, de, solver),
-        5 => rows::<5>(b, de, solver),
-        6 => rows::<6>(b, de, solver),
+        got @ 1..=crate::plan::MAX_ROWS => f(got),
         got => Err(Error::Dimension {
             what: "rows of B (1 to MAX_ROWS)",
             expected: if got == 0 { 1 } else { crate::plan::MAX_ROWS },

@@ -7,6 +7,7 @@ use core::str::FromStr;
 use crate::elements::validate_mu;
 use crate::math::require_finite;
 use crate::plan::control::burn_count;
+use crate::plan::limits::Limits;
 use crate::plan::solve::{SolverKind, SolverOptions};
 use crate::{Error, MU_EARTH, Result};
 
@@ -149,6 +150,9 @@ pub struct PlanConfig {
     pub min_radius: f64,
     /// The SOCP back end and its tolerances.
     pub solver: SolverOptions,
+    /// Operational limits applied in every revolution and shooting iteration (default
+    /// [`Limits::NONE`]: the unlimited planner, bit for bit).
+    pub limits: Limits,
 }
 
 impl PlanConfig {
@@ -166,6 +170,7 @@ impl PlanConfig {
             tolerance: TargetTolerance::default(),
             min_radius: EARTH_RADIUS,
             solver: SolverOptions::default(),
+            limits: Limits::NONE,
         }
     }
 
@@ -178,6 +183,7 @@ impl PlanConfig {
     /// [`Error::OutOfDomain`] / [`Error::NonFinite`] naming the field.
     pub fn validate(&self) -> Result<()> {
         validate_mu(self.mu)?;
+        self.limits.validate()?;
         let n = burn_count(self.burn_spacing)?;
         if self.revolutions == 0 {
             return Err(Error::Revolutions { revolutions: 0 });

@@ -39,8 +39,7 @@ use two_body::{Waypoint, fly, require_perigee};
 
 use crate::math::wrap_pi;
 use crate::plan::control::{burn_longitudes, control_matrix};
-use crate::plan::problem::ImpulseProblem;
-use crate::plan::solve::solve;
+use crate::plan::limits::LimitedProblem;
 use crate::plan::target::TargetElements;
 use crate::{CartesianState, Error, Result, ShootingStop};
 
@@ -108,7 +107,8 @@ pub fn plan_with(
     let mut leg = Vec::with_capacity(per_orbit);
     let mut revolutions = Vec::with_capacity(config.revolutions);
     for revolution in 0..config.revolutions {
-        let report = correction_orbit(&mut here, &mut leg, revolution, target, config, dynamics)?;
+        let report = correction_orbit(&mut here, &mut leg, revolution, target, config, dynamics)
+            .map_err(|e| e.with_horizon(config.revolutions))?;
         burns.append(&mut leg);
         if observer(&report).is_break() {
             return Err(Error::Interrupted { revolution });
@@ -167,11 +167,13 @@ fn correction_orbit(
     let longitudes = burn_longitudes(start.lambda, config.burn_spacing)?;
     let negligible = config.tolerance.rows();
     let mut commanded = target.error_from(&start);
-    let mut problem = ImpulseProblem::with_tolerance(&b, &commanded, &negligible)?;
+    let open = config.limits.open_slots(&longitudes);
+    let mut problem =
+        LimitedProblem::new(&b, &commanded, &negligible, &config.limits, Some(&open))?;
     let mut iterations = 0;
     let mut best_error = f64::INFINITY;
     let mut continuing = false;
-    let mut solution = solve(&problem, &config.solver, None)?;
+    let mut solution = problem.solve(&config.solver, None)?;
     loop {
         iterations += 1;
         leg.clear();
@@ -241,10 +243,15 @@ fn correction_orbit(
                 .map(|d| norm3(d) > ACTIVE_BURN * solution.cost)
                 .collect();
             let dv = problem.shift_along(&solution.dv, &residual, &active)?;
-            problem.certify(&dv, &solution.dual, solution.status, solution.iterations)?
+            // A move that would break a limit (a burn at its cap) is not taken: re-solve.
+            if problem.admits(&dv) {
+                problem.certify(&dv, &solution.dual, solution.status, solution.iterations)?
+            } else {
+                problem.solve(&config.solver, Some(&solution.dual))?
+            }
         } else {
             // Each iteration re-solves the same B with a nearby de: warm-start from its dual.
-            solve(&problem, &config.solver, Some(&solution.dual))?
+            problem.solve(&config.solver, Some(&solution.dual))?
         };
     }
 }

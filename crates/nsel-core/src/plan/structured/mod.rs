@@ -50,6 +50,7 @@
 //! factor) and `soc` (Nesterov-Todd scaling, Jordan algebra and cone steps). This file holds the
 //! options, the entry point and the outer loop over grids and rounds.
 
+pub mod capped;
 mod grids;
 mod ipm;
 mod kkt;
