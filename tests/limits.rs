@@ -96,3 +96,165 @@ fn example3_first_orbit_under_each_limit_agrees_and_is_certified() {
         assert!(s.cost > unlimited.cost * (1.0 + 1e-6), "{name}: does not bind");
     }
 }
+
+#[test]
+fn all_three_limits_together_are_infeasible_with_a_dual_ray() {
+    let limits = Limits {
+        max_dv_per_burn: Some(0.5),
+        ..Limits {
+            windows: window_0_180().windows,
+            ..axes_tn()
+        }
+    };
+    let (p, b, de, open) = limited(&limits, 3);
+    for kind in [SolverKind::Structured, SolverKind::Clarabel] {
+        let e = solve_with(&p, kind).unwrap_err();
+        let Error::Limited {
+            limit,
+            cap_m_s,
+            min_feasible_cap_m_s: Some(min),
+            evidence: LimitEvidence::DualRay { ray, bound_m_s },
+            ..
+        } = &e
+        else {
+            panic!("{kind}: {e}");
+        };
+        assert_eq!(*limit, "max_dv_per_burn_m_s");
+        assert_eq!(*cap_m_s, Some(0.5));
+        assert!(e.to_string().contains("max_dv_per_burn_m_s"), "{e}");
+        // The ray certifies it, recomputed here from B: sum_j ||B_j^T ray|| <= 1 over the open
+        // burns and allowed axes, and ray . de above the cap.
+        let (ray, de_ray) = (nalgebra::DVector::from_column_slice(ray), ray_dot(ray, &de));
+        let mut h = 0.0;
+        for j in (0..b.ncols() / 3).filter(|&j| open[j]) {
+            let g: Vec<f64> = (1..3).map(|k| b.column(3 * j + k).dot(&ray)).collect();
+            h += (g[0] * g[0] + g[1] * g[1]).sqrt();
+        }
+        assert!(h <= 1.0 + 1e-9, "ray not dual feasible: {h}");
+        assert!((de_ray - bound_m_s).abs() <= 1e-9 * bound_m_s && *bound_m_s > 0.5);
+        assert!(*min >= *bound_m_s && *min <= bound_m_s * (1.0 + 1e-7));
+        // With a cap 1% above the smallest feasible one it solves, every burn within it.
+        let wider = Limits {
+            max_dv_per_burn: Some(min * 1.01),
+            ..limits
+        };
+        let (q, _, _, _) = limited(&wider, 3);
+        let s = solve_with(&q, kind).unwrap();
+        assert!(wider.violation(&s.dv, &open) <= 1e-9 && s.relative_gap() <= 1e-8);
+    }
+}
+
+fn ray_dot(ray: &[f64], de: &Vector5<f64>) -> f64 {
+    ray.iter().zip(de.iter()).map(|(a, b)| a * b).sum()
+}
+
+#[test]
+fn min_feasible_cap_matches_a_bisection_on_clarabel() {
+    let (b, de, _) = first_orbit(2);
+    let cap = min_feasible_cap(&b, de.as_slice(), Axes::RTN).unwrap();
+    assert!(cap.lower <= cap.upper && cap.upper <= cap.lower * (1.0 + 1e-7));
+    let feasible = |u: f64| {
+        let p = LimitedProblem::new(&b, &de, &Vector5::zeros(), &cap_limits(u), None).unwrap();
+        let program_ok = p.solve(&SolverOptions::new(SolverKind::Clarabel), None).is_ok();
+        program_ok
+    };
+    assert!(feasible(cap.upper * (1.0 + 1e-6)));
+    assert!(!feasible(cap.lower * (1.0 - 1e-6)));
+    // The plan it reports has its largest burn at the cap.
+    let largest = cap
+        .dv
+        .iter()
+        .map(|d| (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt())
+        .fold(0.0, f64::max);
+    assert!((largest - cap.upper).abs() <= 1e-12 * cap.upper);
+}
+
+fn cap_limits(u: f64) -> Limits {
+    cap(u)
+}
+
+#[test]
+fn example2_under_a_half_metre_per_second_cap_is_infeasible_and_converges_above_the_minimum() {
+    let s = paper_example(2).unwrap();
+    let initial = nsel::CartesianState::from_classical(&s.initial, MU).unwrap();
+    let target = s.target_elements().unwrap();
+    let base = PlanConfig::new(s.burn_spacing, s.revolutions);
+    let tight = PlanConfig {
+        limits: cap(0.5),
+        ..base
+    };
+    let e = plan(&initial, &target, &tight).unwrap_err();
+    let Error::Limited {
+        limit: "max_dv_per_burn_m_s",
+        min_feasible_cap_m_s: Some(min),
+        revolutions: Some(3),
+        ..
+    } = e
+    else {
+        panic!("{e}");
+    };
+    let message = e.to_string();
+    assert!(message.contains("smallest feasible cap") && message.contains("revolutions"), "{message}");
+    println!("{message}");
+    for strategy in [Strategy::Feedback, Strategy::Shooting] {
+        let config = PlanConfig {
+            limits: cap(min * 1.01),
+            ..base.with_strategy(strategy)
+        };
+        let p = plan(&initial, &target, &config).unwrap();
+        assert!(p.converged(), "{strategy:?}");
+        for r in &p.revolutions {
+            assert!(config.limits.violation(&r.solution.dv, &[true; 12]) <= 1e-9);
+            assert!(r.solution.relative_gap() <= 1e-8);
+        }
+        println!("{strategy:?}: {} m/s", p.total_dv());
+    }
+}
+
+#[test]
+fn no_limits_give_the_unlimited_solution_bit_for_bit() {
+    for k in 1..=3 {
+        let (b, de, longitudes) = first_orbit(k);
+        let open = Limits::NONE.open_slots(&longitudes);
+        let limited = LimitedProblem::new(&b, &de, &Vector5::zeros(), &Limits::NONE, Some(&open)).unwrap();
+        let plain = ImpulseProblem::new(&b, &de).unwrap();
+        for kind in [SolverKind::Structured, SolverKind::Clarabel] {
+            let options = SolverOptions::new(kind);
+            assert_eq!(limited.solve(&options, None).unwrap(), solve(&plain, &options, None).unwrap());
+        }
+    }
+}
+
+#[test]
+fn one_axis_per_axis_caps_and_empty_windows() {
+    // Only the cross-track axis: the in-plane elements cannot move, named as the axes' doing.
+    let n_only = Limits {
+        axes: Axes::parse("n").unwrap(),
+        ..Limits::NONE
+    };
+    let (b, de, _) = first_orbit(3);
+    let e = LimitedProblem::new(&b, &de, &Vector5::zeros(), &n_only, None).unwrap_err();
+    assert!(matches!(e, Error::Limited { limit: "axes", .. }), "{e}");
+    // Example 1 (an inclination change) needs only n: one axis, a cone |dv| <= t, both back ends.
+    let (b1, de1, _) = first_orbit(1);
+    let p = LimitedProblem::new(&b1, &de1, &Vector5::zeros(), &n_only, None).unwrap();
+    let s = solve_with(&p, SolverKind::Structured).unwrap();
+    let c = solve_with(&p, SolverKind::Clarabel).unwrap();
+    assert!((s.cost - c.cost).abs() <= 1e-8 * c.cost && s.dv.iter().all(|d| d[0] == 0.0 && d[1] == 0.0));
+    // Per-axis caps go to Clarabel whichever solver is asked for, and hold.
+    let boxed = Limits {
+        axis_max: [None, Some(0.3), Some(2.0)],
+        ..Limits::NONE
+    };
+    let p = LimitedProblem::new(&b, &de, &Vector5::zeros(), &boxed, None).unwrap();
+    let s = solve_with(&p, SolverKind::Structured).unwrap();
+    println!("boxed: cost {} gap {:e} violation {:e}", s.cost, s.relative_gap(), boxed.violation(&s.dv, &[true; 72]));
+    assert!(boxed.violation(&s.dv, &[true; 72]) <= 1e-9 && s.relative_gap() <= 1e-8);
+    // Bad windows and caps name their key.
+    for w in [vec![[10.0, 10.0]], vec![[0.0, 200.0], [100.0, 300.0]], vec![[-1.0, 10.0]], vec![[0.0, 361.0]]] {
+        let e = Windows::from_deg(&w).unwrap_err();
+        assert!(e.to_string().contains("windows_deg"), "{e}");
+    }
+    assert!(cap(-1.0).validate().unwrap_err().to_string().contains("max_dv_per_burn_m_s"));
+    assert!(Axes::parse("tx").is_err() && Axes::parse("").is_err() && Axes::parse("tt").is_err());
+}

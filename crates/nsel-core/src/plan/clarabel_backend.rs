@@ -86,14 +86,15 @@ pub fn solve_clarabel<const M: usize>(
             .flat_map(|j| x[4 * j + 1..4 * j + 4].iter().copied())
             .collect()
     })
-    .map(|(solution, _)| solution)
+    .map(|(solution, _, _)| solution)
 }
 
 /// Solves a conic program of `problem` (its own, or one with limits added) with Clarabel, as
 /// [`solve_clarabel`] describes; `primal` picks the 3N scaled burn components out of Clarabel's
 /// x. The first rows of the program must be the equality rows of
 /// [`ConicProgram::equality_rows`]. Returns the solution and Clarabel's multiplier p of the
-/// equality rows (equilibrated rows, before `finish` scales it into `||B_j^T p|| <= 1`).
+/// equality rows (equilibrated rows, before `finish` scales it into `||B_j^T p|| <= 1`), and
+/// Clarabel's whole dual z (for certificates that need the cone multipliers).
 ///
 /// # Errors
 /// As [`solve_clarabel`].
@@ -102,7 +103,7 @@ pub(crate) fn solve_program<const M: usize>(
     program: &ConicProgram,
     options: &ClarabelOptions,
     primal: impl Fn(&[f64]) -> Vec<f64>,
-) -> Result<(ImpulseSolution, SVector<f64, M>)> {
+) -> Result<(ImpulseSolution, SVector<f64, M>, Vec<f64>)> {
     let mut outcome = solve_conic(program, options)?;
     if outcome.2 == ClarabelStatus::AlmostSolved && !options.iterative_refinement {
         let refined = ClarabelOptions {
@@ -136,7 +137,7 @@ pub(crate) fn solve_program<const M: usize>(
     {
         return Err(Error::Solver { status });
     }
-    Ok((solution, p))
+    Ok((solution, p, z))
 }
 
 /// Runs Clarabel on a conic program; returns (x, z, status, iterations).

@@ -149,7 +149,7 @@ impl<const M: usize> LimitedProblem<M> {
             &options.clarabel,
             |x| program.primal(x),
         );
-        let (mut solution, p) = match solved {
+        let (mut solution, p, z) = match solved {
             Err(Error::Infeasible { .. }) => {
                 return Err(Error::Limited {
                     limit: if self.limits.has_axis_caps() {
@@ -165,7 +165,9 @@ impl<const M: usize> LimitedProblem<M> {
             }
             other => other?,
         };
-        if let Some(radius) = self.radius() {
+        if self.limits.has_axis_caps() {
+            self.certify_boxed(&program, &p, &z, &mut solution);
+        } else if let Some(radius) = self.radius() {
             certify_capped(
                 &self.problem,
                 &p,
@@ -174,6 +176,72 @@ impl<const M: usize> LimitedProblem<M> {
             );
         }
         Ok(solution)
+    }
+
+    /// The certificate with per-axis caps. For any w_j with `||w_j|| <= 1`, a plan within the
+    /// caps (each burn in the set C of the box and the ball) has `(B_j^T p).v_j - ||v_j|| <=
+    /// (B_j^T p - w_j).v_j <= sigma_C(B_j^T p - w_j)`, so `p.de - sum_j sigma_C(B_j^T p - w_j)`
+    /// is a lower bound on its cost; `sigma_C(x) <= min(sum_k u_k |x_k|, u ||x||)` (the support
+    /// functions of the box and the ball). Clarabel's multipliers of each burn's cone give w_j
+    /// (`-z` of its v rows, scaled into the unit ball), which makes the bound tight at its
+    /// optimum when only the box binds.
+    #[cfg(feature = "clarabel")]
+    fn certify_boxed(
+        &self,
+        program: &super::conic::LimitedProgram,
+        p: &SVector<f64, M>,
+        z: &[f64],
+        solution: &mut ImpulseSolution,
+    ) {
+        let sigma = self.problem.velocity_scale();
+        let b = self.problem.scaled_matrix();
+        let ball = self.limits.max_dv_per_burn.map_or(f64::INFINITY, |u| u / sigma);
+        let mut made = SVector::<f64, M>::zeros();
+        let mut excess = 0.0;
+        let soc_start = program.program.equality_rows.len();
+        let na = program.axes.len();
+        for (j, dv) in solution.dv.iter().enumerate() {
+            let block = crate::plan::structured::capped::burn_block::<M>(b, j);
+            made += block * nalgebra::Vector3::new(dv[0], dv[1], dv[2]) / sigma;
+            let y = block.tr_mul(p);
+            // On an axis without a cap the box is unbounded: w takes y there (x_k = 0), and the
+            // capped axes share what is left of the unit ball.
+            let mut w = nalgebra::Vector3::zeros();
+            let mut free = 0.0;
+            for (i, &k) in program.axes.iter().enumerate() {
+                if self.limits.axis_max[k].is_none() {
+                    w[k] = y[k];
+                    free += y[k] * y[k];
+                } else {
+                    w[k] = -z[soc_start + j * (1 + na) + 1 + i];
+                }
+            }
+            let capped_part: f64 = (0..3)
+                .filter(|&k| self.limits.axis_max[k].is_some())
+                .map(|k| w[k] * w[k])
+                .sum::<f64>();
+            let room = (1.0 - free).max(0.0);
+            if capped_part > room {
+                let shrink = crate::math::sqrt(room / capped_part);
+                for k in (0..3).filter(|&k| self.limits.axis_max[k].is_some()) {
+                    w[k] *= shrink;
+                }
+            }
+            let x = y - w;
+            let boxed: f64 = if free > 1.0 {
+                f64::INFINITY
+            } else {
+                (0..3)
+                    .filter_map(|k| self.limits.axis_max[k].map(|u| u / sigma * x[k].abs()))
+                    .sum()
+            };
+            excess += boxed.min(ball * x.norm());
+        }
+        let bound = sigma * (p.dot(&made) - excess);
+        if bound.is_finite() && bound > solution.lower_bound {
+            solution.lower_bound = bound;
+            solution.dual = p.component_mul(self.problem.row_scale()).as_slice().to_vec();
+        }
     }
 
     /// Per-axis caps need Clarabel.
