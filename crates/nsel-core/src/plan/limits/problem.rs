@@ -133,7 +133,20 @@ impl<const M: usize> LimitedProblem<M> {
             (SolverKind::Structured, None, false) => {
                 solve_structured(&self.problem, &options.structured, warm_start)?
             }
-            (SolverKind::Structured, Some(u), false) => solve_capped(&self.problem, u)?,
+            // A cap that the unlimited optimum keeps does not bind: that optimum is the capped
+            // one, and its certificate (a lower bound of the unlimited problem) bounds the
+            // capped problem too. Otherwise the capped dual.
+            (SolverKind::Structured, Some(u), false) => {
+                let free = solve_structured(&self.problem, &options.structured, warm_start)?;
+                let within = free.dv.iter().all(|d| {
+                    crate::math::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) <= u
+                });
+                if within {
+                    free
+                } else {
+                    solve_capped(&self.problem, u)?
+                }
+            }
             _ => self.solve_clarabel(options)?,
         };
         Ok(self.expand(solution))
