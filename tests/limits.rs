@@ -8,8 +8,8 @@ use nalgebra::{DMatrix, Vector5};
 use nsel::plan::examples::paper_example;
 use nsel::plan::limits::{Axes, LimitedProblem, Limits, Windows, min_feasible_cap};
 use nsel::plan::{
-    ImpulseProblem, ImpulseSolution, PlanConfig, SolverKind, SolverOptions, Strategy, burn_longitudes,
-    control_matrix, plan, solve,
+    ImpulseProblem, ImpulseSolution, PlanConfig, SolverKind, SolverOptions, Strategy,
+    burn_longitudes, control_matrix, plan, solve,
 };
 use nsel::{Error, LimitEvidence};
 
@@ -69,11 +69,20 @@ fn misses(b: &DMatrix<f64>, de: &Vector5<f64>, s: &ImpulseSolution) -> f64 {
 
 #[test]
 fn example3_first_orbit_under_each_limit_agrees_and_is_certified() {
-    for (name, limits) in [("cap 0.5", cap(0.5)), ("axes tn", axes_tn()), ("window 0-180", window_0_180())] {
+    for (name, limits) in [
+        ("cap 0.5", cap(0.5)),
+        ("axes tn", axes_tn()),
+        ("window 0-180", window_0_180()),
+    ] {
         let (p, b, de, open) = limited(&limits, 3);
         let s = solve_with(&p, SolverKind::Structured).unwrap();
         let c = solve_with(&p, SolverKind::Clarabel).unwrap();
-        let unlimited = solve(&ImpulseProblem::new(&b, &de).unwrap(), &SolverOptions::default(), None).unwrap();
+        let unlimited = solve(
+            &ImpulseProblem::new(&b, &de).unwrap(),
+            &SolverOptions::default(),
+            None,
+        )
+        .unwrap();
         println!(
             "{name}: structured {:.12} (gap {:.2e}) clarabel {:.12} (gap {:.2e}) unlimited {:.6} viol {:.2e} {:.2e} resid {:.2e}",
             s.cost,
@@ -85,15 +94,30 @@ fn example3_first_orbit_under_each_limit_agrees_and_is_certified() {
             limits.violation(&c.dv, &open),
             s.constraint_residual
         );
-        assert!((s.cost - c.cost).abs() <= 1e-8 * c.cost, "{name}: back ends disagree");
-        assert!(s.relative_gap() <= 1e-9 && s.relative_gap() >= -1e-12, "{name}: gap");
+        assert!(
+            (s.cost - c.cost).abs() <= 1e-8 * c.cost,
+            "{name}: back ends disagree"
+        );
+        assert!(
+            s.relative_gap() <= 1e-9 && s.relative_gap() >= -1e-12,
+            "{name}: gap"
+        );
         assert!(c.relative_gap() <= 1e-9, "{name}: clarabel gap");
-        assert!(limits.violation(&s.dv, &open) <= 1e-9, "{name}: structured violates");
-        assert!(limits.violation(&c.dv, &open) <= 1e-9, "{name}: clarabel violates");
+        assert!(
+            limits.violation(&s.dv, &open) <= 1e-9,
+            "{name}: structured violates"
+        );
+        assert!(
+            limits.violation(&c.dv, &open) <= 1e-9,
+            "{name}: clarabel violates"
+        );
         assert!(s.constraint_residual <= 1e-9);
-        let _ = misses(&b, &de, &s);
+        assert!(misses(&b, &de, &s) <= 1e-9, "{name}: misses the target");
         // A limit binds: the cost rises above the unlimited optimum.
-        assert!(s.cost > unlimited.cost * (1.0 + 1e-6), "{name}: does not bind");
+        assert!(
+            s.cost > unlimited.cost * (1.0 + 1e-6),
+            "{name}: does not bind"
+        );
     }
 }
 
@@ -151,26 +175,22 @@ fn ray_dot(ray: &[f64], de: &Vector5<f64>) -> f64 {
 #[test]
 fn min_feasible_cap_matches_a_bisection_on_clarabel() {
     let (b, de, _) = first_orbit(2);
-    let cap = min_feasible_cap(&b, de.as_slice(), Axes::RTN).unwrap();
-    assert!(cap.lower <= cap.upper && cap.upper <= cap.lower * (1.0 + 1e-7));
+    let min = min_feasible_cap(&b, de.as_slice(), Axes::RTN).unwrap();
+    assert!(min.lower <= min.upper && min.upper <= min.lower * (1.0 + 1e-7));
     let feasible = |u: f64| {
-        let p = LimitedProblem::new(&b, &de, &Vector5::zeros(), &cap_limits(u), None).unwrap();
-        let program_ok = p.solve(&SolverOptions::new(SolverKind::Clarabel), None).is_ok();
-        program_ok
+        let p = LimitedProblem::new(&b, &de, &Vector5::zeros(), &cap(u), None).unwrap();
+        p.solve(&SolverOptions::new(SolverKind::Clarabel), None)
+            .is_ok()
     };
-    assert!(feasible(cap.upper * (1.0 + 1e-6)));
-    assert!(!feasible(cap.lower * (1.0 - 1e-6)));
+    assert!(feasible(min.upper * (1.0 + 1e-6)));
+    assert!(!feasible(min.lower * (1.0 - 1e-6)));
     // The plan it reports has its largest burn at the cap.
-    let largest = cap
+    let largest = min
         .dv
         .iter()
         .map(|d| (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt())
         .fold(0.0, f64::max);
-    assert!((largest - cap.upper).abs() <= 1e-12 * cap.upper);
-}
-
-fn cap_limits(u: f64) -> Limits {
-    cap(u)
+    assert!((largest - min.upper).abs() <= 1e-12 * min.upper);
 }
 
 #[test]
@@ -194,7 +214,10 @@ fn example2_under_a_half_metre_per_second_cap_is_infeasible_and_converges_above_
         panic!("{e}");
     };
     let message = e.to_string();
-    assert!(message.contains("smallest feasible cap") && message.contains("revolutions"), "{message}");
+    assert!(
+        message.contains("smallest feasible cap") && message.contains("revolutions"),
+        "{message}"
+    );
     println!("{message}");
     for strategy in [Strategy::Feedback, Strategy::Shooting] {
         let config = PlanConfig {
@@ -216,11 +239,15 @@ fn no_limits_give_the_unlimited_solution_bit_for_bit() {
     for k in 1..=3 {
         let (b, de, longitudes) = first_orbit(k);
         let open = Limits::NONE.open_slots(&longitudes);
-        let limited = LimitedProblem::new(&b, &de, &Vector5::zeros(), &Limits::NONE, Some(&open)).unwrap();
+        let limited =
+            LimitedProblem::new(&b, &de, &Vector5::zeros(), &Limits::NONE, Some(&open)).unwrap();
         let plain = ImpulseProblem::new(&b, &de).unwrap();
         for kind in [SolverKind::Structured, SolverKind::Clarabel] {
             let options = SolverOptions::new(kind);
-            assert_eq!(limited.solve(&options, None).unwrap(), solve(&plain, &options, None).unwrap());
+            assert_eq!(
+                limited.solve(&options, None).unwrap(),
+                solve(&plain, &options, None).unwrap()
+            );
         }
     }
 }
@@ -240,7 +267,9 @@ fn one_axis_per_axis_caps_and_empty_windows() {
     let p = LimitedProblem::new(&b1, &de1, &Vector5::zeros(), &n_only, None).unwrap();
     let s = solve_with(&p, SolverKind::Structured).unwrap();
     let c = solve_with(&p, SolverKind::Clarabel).unwrap();
-    assert!((s.cost - c.cost).abs() <= 1e-8 * c.cost && s.dv.iter().all(|d| d[0] == 0.0 && d[1] == 0.0));
+    assert!(
+        (s.cost - c.cost).abs() <= 1e-8 * c.cost && s.dv.iter().all(|d| d[0] == 0.0 && d[1] == 0.0)
+    );
     // Per-axis caps go to Clarabel whichever solver is asked for, and hold.
     let boxed = Limits {
         axis_max: [None, Some(0.3), Some(2.0)],
@@ -248,13 +277,29 @@ fn one_axis_per_axis_caps_and_empty_windows() {
     };
     let p = LimitedProblem::new(&b, &de, &Vector5::zeros(), &boxed, None).unwrap();
     let s = solve_with(&p, SolverKind::Structured).unwrap();
-    println!("boxed: cost {} gap {:e} violation {:e}", s.cost, s.relative_gap(), boxed.violation(&s.dv, &[true; 72]));
+    println!(
+        "boxed: cost {} gap {:e} violation {:e}",
+        s.cost,
+        s.relative_gap(),
+        boxed.violation(&s.dv, &[true; 72])
+    );
     assert!(boxed.violation(&s.dv, &[true; 72]) <= 1e-9 && s.relative_gap() <= 1e-8);
     // Bad windows and caps name their key.
-    for w in [vec![[10.0, 10.0]], vec![[0.0, 200.0], [100.0, 300.0]], vec![[-1.0, 10.0]], vec![[0.0, 361.0]]] {
+    for w in [
+        vec![[10.0, 10.0]],
+        vec![[0.0, 200.0], [100.0, 300.0]],
+        vec![[-1.0, 10.0]],
+        vec![[0.0, 361.0]],
+    ] {
         let e = Windows::from_deg(&w).unwrap_err();
         assert!(e.to_string().contains("windows_deg"), "{e}");
     }
-    assert!(cap(-1.0).validate().unwrap_err().to_string().contains("max_dv_per_burn_m_s"));
+    assert!(
+        cap(-1.0)
+            .validate()
+            .unwrap_err()
+            .to_string()
+            .contains("max_dv_per_burn_m_s")
+    );
     assert!(Axes::parse("tx").is_err() && Axes::parse("").is_err() && Axes::parse("tt").is_err());
 }

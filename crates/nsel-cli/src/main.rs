@@ -237,8 +237,8 @@ fn run_plan(args: &PlanArgs) -> Result<(), Failure> {
         scenario.config.limits.max_dv_per_burn = Some(u);
     }
     if let Some(a) = &args.axes {
-        scenario.config.limits.axes = nsel_core::plan::Axes::parse(a)
-            .map_err(|e| core_failure("--axes", e))?;
+        scenario.config.limits.axes =
+            nsel_core::plan::Axes::parse(a).map_err(|e| core_failure("--axes", e))?;
     }
     scenario
         .config

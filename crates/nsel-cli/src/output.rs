@@ -111,7 +111,15 @@ pub fn plan_table(scenario: &Scenario, plan: &Plan) -> Result<String> {
             let _ = write!(s, "  {:>16.6}", p[k]);
         }
         let caps = config.limits.caps_reached(&[r, i, c]);
-        let _ = writeln!(s, "{}", if caps.is_empty() { String::new() } else { format!("  {}", caps.join(",")) });
+        let _ = writeln!(
+            s,
+            "{}",
+            if caps.is_empty() {
+                String::new()
+            } else {
+                format!("  {}", caps.join(","))
+            }
+        );
     }
     let hidden = plan.burns.len() - shown.len();
     if hidden > 0 {

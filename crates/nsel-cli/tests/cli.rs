@@ -743,12 +743,31 @@ fn plan_under_a_cap_below_the_smallest_feasible_one_exits_1_naming_it() {
     let out = nsel(&["plan", "--example", "2", "--max-dv-per-burn", "0.5"]);
     assert_eq!(out.status.code(), Some(1));
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("max_dv_per_burn_m_s") && err.contains("smallest feasible cap is 1.66"), "{err}");
+    assert!(
+        err.contains("max_dv_per_burn_m_s") && err.contains("smallest feasible cap is 1.66"),
+        "{err}"
+    );
     // Above it the plan is made, and the table states the limit and the burns at the cap.
-    let out = nsel(&["plan", "--example", "2", "--max-dv-per-burn", "1.7", "--axes", "rtn"]);
-    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = nsel(&[
+        "plan",
+        "--example",
+        "2",
+        "--max-dv-per-burn",
+        "1.7",
+        "--axes",
+        "rtn",
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let table = String::from_utf8_lossy(&out.stdout);
-    assert!(table.contains("limits: max_dv_per_burn_m_s = 1.7") && table.contains("at cap"), "{table}");
+    assert!(
+        table.contains("limits: max_dv_per_burn_m_s = 1.7") && table.contains("at cap"),
+        "{table}"
+    );
     assert!(table.contains("  max_dv_per_burn_m_s\n"), "{table}");
 }
 

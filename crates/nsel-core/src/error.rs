@@ -325,7 +325,11 @@ impl fmt::Display for LimitEvidence {
 /// Whether spreading the change over the horizon's revolutions could help a binding cap: each
 /// orbit then needs about 1/revolutions of the change, so about 1/revolutions of the one-orbit
 /// smallest cap.
-fn horizon_hint(cap: Option<f64>, min: Option<f64>, revolutions: Option<usize>) -> alloc::string::String {
+fn horizon_hint(
+    cap: Option<f64>,
+    min: Option<f64>,
+    revolutions: Option<usize>,
+) -> alloc::string::String {
     match (cap, min, revolutions) {
         (Some(u), Some(m), Some(r)) if r > 1 => {
             let spread = m / r as f64;

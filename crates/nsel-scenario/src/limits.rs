@@ -32,7 +32,10 @@ pub(crate) fn limits(path: &Path, table: Option<&LimitsTable>) -> Result<Limits,
         if u.is_finite() && u > 0.0 {
             Ok(u)
         } else {
-            Err(error(key, format!("{u} is out of range: must be a finite cap > 0 m/s")))
+            Err(error(
+                key,
+                format!("{u} is out of range: must be a finite cap > 0 m/s"),
+            ))
         }
     };
     let mut limits = Limits::NONE;
@@ -40,7 +43,8 @@ pub(crate) fn limits(path: &Path, table: Option<&LimitsTable>) -> Result<Limits,
         limits.max_dv_per_burn = Some(positive("max_dv_per_burn_m_s", u)?);
     }
     if let Some(axes) = &t.axes {
-        limits.axes = Axes::parse(&axes.concat()).map_err(|e| error("axes", format!("{axes:?}: {e}")))?;
+        limits.axes =
+            Axes::parse(&axes.concat()).map_err(|e| error("axes", format!("{axes:?}: {e}")))?;
     }
     if let Some(caps) = &t.axis_max_m_s {
         limits.axis_max = axis_caps(caps).map_err(|problem| error("axis_max_m_s", problem))?;

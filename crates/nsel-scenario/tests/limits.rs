@@ -27,7 +27,10 @@ fn propellant_of_a_limited_plan_follows_the_rocket_equation() {
         // m_k - m_{k+1} = -m_k expm1(-x), without the cancellation of a tiny burn.
         let expected = -mass * (-burn.magnitude() / (300.0 * g0)).exp_m1();
         let after = mass - expected;
-        assert!((used - expected).abs() <= 1e-12 * expected, "{used} vs {expected}");
+        assert!(
+            (used - expected).abs() <= 1e-12 * expected,
+            "{used} vs {expected}"
+        );
         mass = after;
         total += expected;
     }
@@ -35,13 +38,28 @@ fn propellant_of_a_limited_plan_follows_the_rocket_equation() {
     let once = -3000.0 * (-plan.total_dv() / (300.0 * g0)).exp_m1();
     let sum: f64 = propellant.iter().sum();
     assert!((sum - once).abs() <= 1e-12 * once && (sum - total).abs() <= 1e-12 * total);
-    assert!(plan.burns.len() > 100 && plan.burns.iter().filter(|b| b.magnitude() > 1e-9).count() > 10);
+    assert!(
+        plan.burns.len() > 100 && plan.burns.iter().filter(|b| b.magnitude() > 1e-9).count() > 10
+    );
     let report = plan_report(&s, &plan).unwrap();
     assert!((report.propellant_kg.unwrap() - sum).abs() <= 1e-12 * sum);
     let limits = report.limits.as_ref().unwrap();
-    assert_eq!((limits.max_dv_per_burn_m_s, limits.axes.as_str()), (Some(0.5), "rtn"));
-    assert!(report.burns.iter().any(|b| b.at_cap == ["max_dv_per_burn_m_s"]));
-    assert!(report.burns.iter().all(|b| b.magnitude_m_s <= 0.5 * (1.0 + 1e-9)));
+    assert_eq!(
+        (limits.max_dv_per_burn_m_s, limits.axes.as_str()),
+        (Some(0.5), "rtn")
+    );
+    assert!(
+        report
+            .burns
+            .iter()
+            .any(|b| b.at_cap == ["max_dv_per_burn_m_s"])
+    );
+    assert!(
+        report
+            .burns
+            .iter()
+            .all(|b| b.magnitude_m_s <= 0.5 * (1.0 + 1e-9))
+    );
 }
 
 #[test]
@@ -51,7 +69,10 @@ fn bad_limits_name_their_key() {
         ("axes = [\"t\", \"x\"]", "limits.axes"),
         ("axis_max_m_s = { q = 1.0 }", "limits.axis_max_m_s"),
         ("axis_max_m_s = { t = 0.0 }", "limits.axis_max_m_s"),
-        ("windows_deg = [[0.0, 200.0], [100.0, 300.0]]", "limits.windows_deg"),
+        (
+            "windows_deg = [[0.0, 200.0], [100.0, 300.0]]",
+            "limits.windows_deg",
+        ),
         ("windows_deg = [[10.0, 10.0]]", "limits.windows_deg"),
         ("windows_deg = [[0.0, 400.0]]", "limits.windows_deg"),
     ] {

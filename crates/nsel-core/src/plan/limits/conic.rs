@@ -56,7 +56,8 @@ pub(super) fn limited_program<const M: usize>(
     let rows = nonneg_start + n * per_burn_nonneg;
     let cols = n * (1 + na);
     let b = problem.scaled_matrix();
-    let (mut col_ptr, mut row_idx, mut values) = (Vec::with_capacity(cols + 1), Vec::new(), Vec::new());
+    let (mut col_ptr, mut row_idx, mut values) =
+        (Vec::with_capacity(cols + 1), Vec::new(), Vec::new());
     let mut rhs = alloc::vec![0.0; rows];
     rhs[..m].copy_from_slice(&base.b[..m]);
     col_ptr.push(0);

@@ -56,7 +56,10 @@ impl Axes {
             expected: "one or more distinct letters of \"rtn\" (radial, in-track, cross-track)",
         };
         for c in letters.chars() {
-            let k = Self::LETTERS.iter().position(|&l| l == c).ok_or(bad.clone())?;
+            let k = Self::LETTERS
+                .iter()
+                .position(|&l| l == c)
+                .ok_or(bad.clone())?;
             if on[k] {
                 return Err(bad);
             }
@@ -251,7 +254,10 @@ impl Limits {
 
     /// Which of the burns at these true longitudes (rad) lie in a window.
     pub fn open_slots(&self, longitudes: &[f64]) -> alloc::vec::Vec<bool> {
-        longitudes.iter().map(|&l| self.windows.contains(l)).collect()
+        longitudes
+            .iter()
+            .map(|&l| self.windows.contains(l))
+            .collect()
     }
 
     /// The caps that burn `dv` (m/s) sits at, to 1e-6 relative: `"max_dv_per_burn_m_s"` and
@@ -283,11 +289,11 @@ impl Limits {
             if let Some(u) = self.max_dv_per_burn {
                 worst = worst.max((norm - u) / u);
             }
-            for k in 0..3 {
+            for (k, (x, cap)) in d.iter().zip(&self.axis_max).enumerate() {
                 if !self.axes.contains(k) {
-                    worst = worst.max(d[k].abs());
-                } else if let Some(u) = self.axis_max[k] {
-                    worst = worst.max((d[k].abs() - u) / u);
+                    worst = worst.max(x.abs());
+                } else if let Some(u) = cap {
+                    worst = worst.max((x.abs() - u) / u);
                 }
             }
         }

@@ -56,9 +56,7 @@ impl<const M: usize> LimitedProblem<M> {
                 got: o.len(),
             });
         }
-        let open: Vec<usize> = (0..burns)
-            .filter(|&j| open.is_none_or(|o| o[j]))
-            .collect();
+        let open: Vec<usize> = (0..burns).filter(|&j| open.is_none_or(|o| o[j])).collect();
         let restricted = open.len() < burns || !limits.axes.is_all();
         if !restricted {
             return Ok(Self {
@@ -123,7 +121,11 @@ impl<const M: usize> LimitedProblem<M> {
     /// `windows_deg` when the change is outside the allowed burns' range, `axis_max_m_s` with
     /// Clarabel's status; [`Error::SolverSetup`] for per-axis caps in a build without Clarabel;
     /// otherwise as [`solve`].
-    pub fn solve(&self, options: &SolverOptions, warm_start: Option<&[f64]>) -> Result<ImpulseSolution> {
+    pub fn solve(
+        &self,
+        options: &SolverOptions,
+        warm_start: Option<&[f64]>,
+    ) -> Result<ImpulseSolution> {
         if self.limits.is_none() {
             return solve(&self.problem, options, warm_start);
         }
@@ -138,9 +140,10 @@ impl<const M: usize> LimitedProblem<M> {
             // capped problem too. Otherwise the capped dual.
             (SolverKind::Structured, Some(u), false) => {
                 let free = solve_structured(&self.problem, &options.structured, warm_start)?;
-                let within = free.dv.iter().all(|d| {
-                    crate::math::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) <= u
-                });
+                let within = free
+                    .dv
+                    .iter()
+                    .all(|d| crate::math::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) <= u);
                 if within {
                     free
                 } else {
@@ -208,7 +211,10 @@ impl<const M: usize> LimitedProblem<M> {
     ) {
         let sigma = self.problem.velocity_scale();
         let b = self.problem.scaled_matrix();
-        let ball = self.limits.max_dv_per_burn.map_or(f64::INFINITY, |u| u / sigma);
+        let ball = self
+            .limits
+            .max_dv_per_burn
+            .map_or(f64::INFINITY, |u| u / sigma);
         let mut made = SVector::<f64, M>::zeros();
         let mut excess = 0.0;
         let soc_start = program.program.equality_rows.len();
@@ -253,7 +259,10 @@ impl<const M: usize> LimitedProblem<M> {
         let bound = sigma * (p.dot(&made) - excess);
         if bound.is_finite() && bound > solution.lower_bound {
             solution.lower_bound = bound;
-            solution.dual = p.component_mul(self.problem.row_scale()).as_slice().to_vec();
+            solution.dual = p
+                .component_mul(self.problem.row_scale())
+                .as_slice()
+                .to_vec();
         }
     }
 
@@ -443,7 +452,11 @@ fn range_error<const M: usize>(
     let all: Vec<usize> = (0..b.ncols() / 3).collect();
     let axes_only = ImpulseProblem::with_tolerance(&reduce(b, &all, limits), de, negligible);
     Error::Limited {
-        limit: if axes_only.is_err() { "axes" } else { "windows_deg" },
+        limit: if axes_only.is_err() {
+            "axes"
+        } else {
+            "windows_deg"
+        },
         cap_m_s: None,
         min_feasible_cap_m_s: None,
         revolutions: None,

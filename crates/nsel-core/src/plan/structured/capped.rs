@@ -305,7 +305,11 @@ pub(crate) fn certify_capped<const M: usize>(
 /// least change, weighted by `w_j = tau_j (u - tau_j) / u` (zero at both bounds, so burns at the
 /// cap and idle ones stay put), that makes `sum_j tau_j B_j g_j / ||g_j|| = de`, and clipped
 /// into [0, u] (a step of round-off size).
-fn polish<const M: usize>(problem: &ImpulseProblem<M>, barrier: &Barrier<'_, M>, mu: f64) -> Vec<f64> {
+fn polish<const M: usize>(
+    problem: &ImpulseProblem<M>,
+    barrier: &Barrier<'_, M>,
+    mu: f64,
+) -> Vec<f64> {
     let (b, p, cap) = (barrier.b, &barrier.p, barrier.cap);
     let mut rest = *problem.scaled_target();
     let mut gram = SMatrix::<f64, M, M>::zeros();
