@@ -10,7 +10,7 @@
 //! ```
 //!
 //! [`Limits`] only describes them (as [`crate::plan::problem::ConicProgram`] describes the cones);
-//! [`LimitedProblem`] applies them to an [`ImpulseProblem`] and hands the result to a back end.
+//! [`LimitedProblem`] applies them to an [`crate::plan::ImpulseProblem`] and hands the result to a back end.
 //! Axes and windows act on B itself: a closed slot is a column block removed, a forbidden axis a
 //! column zeroed (for the structured solver) or removed (for Clarabel, where each burn's cone
 //! then has one entry per allowed axis, so with one axis it is exactly `|dv| <= t`). The problem
@@ -21,12 +21,13 @@
 //! With [`Limits::NONE`] (the default) nothing is changed: the problem, the back end and every
 //! bit of the result are those of the unlimited planner.
 
+#[cfg(feature = "clarabel")]
 mod conic;
 mod min_cap;
 mod problem;
 
 pub use min_cap::{MinCap, min_feasible_cap, min_feasible_cap_of};
-pub use problem::LimitedProblem;
+pub use problem::{LIMIT_TOLERANCE, LimitedProblem};
 
 use crate::math::{require_finite, wrap_two_pi};
 use crate::{Error, Result};

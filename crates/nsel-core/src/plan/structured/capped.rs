@@ -24,7 +24,7 @@
 //! concave and piecewise smooth in m unknowns. Weak duality holds for every p, feasible or not:
 //! for any plan within the cap, `p.de = sum_j (B_j^T p).v_j <= sum_j ||B_j^T p|| ||v_j||`, and
 //! `||B_j^T p|| ||v_j|| <= ||v_j|| + max(0, ||B_j^T p|| - 1) u`; so g(p) is a true lower bound on
-//! the capped optimum, and [`capped_bound`] is the certificate. Without a cap (u -> inf) only p
+//! the capped optimum, and `capped_bound` is the certificate. Without a cap (u -> inf) only p
 //! with `||B_j^T p|| <= 1` keep g finite: the dual of Eq (92).
 //!
 //! Axes change only B: a forbidden component is a zero column, so `||B_j^T p||` runs over the
