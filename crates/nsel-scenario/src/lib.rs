@@ -12,6 +12,7 @@ mod epoch_serde;
 mod error;
 mod file;
 pub mod flown;
+mod limits;
 pub mod messages;
 pub mod propagate;
 pub mod report;

@@ -125,6 +125,7 @@ pub(crate) fn fly_horizon(
         };
         let shot = shoot(
             &horizon.b,
+            &horizon.longitudes,
             commanded,
             &negligible,
             config,

@@ -118,10 +118,12 @@ pub fn plan_with(
             config,
             dynamics,
             observer,
-        )?;
+        )
+        .map_err(|e| e.with_horizon(config.revolutions))?;
     }
     for revolution in revolutions.len()..config.revolutions {
-        let report = correction_orbit(&mut here, &mut leg, revolution, target, config, dynamics)?;
+        let report = correction_orbit(&mut here, &mut leg, revolution, target, config, dynamics)
+            .map_err(|e| e.with_horizon(config.revolutions))?;
         burns.append(&mut leg);
         if observer(&report).is_break() {
             return Err(Error::Interrupted { revolution });
@@ -175,7 +177,7 @@ fn correction_orbit(
     let longitudes = burn_longitudes(start.lambda, config.burn_spacing)?;
     let negligible = config.tolerance.rows();
     let commanded = target.error_from(&start);
-    let shot = shoot(&b, commanded, &negligible, config, target.a(), |dv| {
+    let shot = shoot(&b, &longitudes, commanded, &negligible, config, target.a(), |dv| {
         leg.clear();
         let end = fly(
             from,

@@ -10,8 +10,8 @@ use nalgebra::{DMatrix, SVector};
 
 use crate::plan::flight::config::{PlanConfig, Strategy};
 use crate::plan::flight::two_body::Waypoint;
-use crate::plan::problem::{ImpulseProblem, ImpulseSolution};
-use crate::plan::solve::solve;
+use crate::plan::limits::LimitedProblem;
+use crate::plan::problem::ImpulseSolution;
 use crate::{Error, Result, ShootingStop};
 
 /// Relative error in a, and absolute error in the other rows, within the round-off of an orbit
@@ -43,26 +43,29 @@ pub(crate) struct Shot<const M: usize> {
     pub end: Waypoint,
 }
 
-/// Solves `min sum ||dv_j|| s.t. B dv = commanded` (rows the burns cannot move dropped within
-/// `negligible`) and flies it with `fly`, which returns where the leg
+/// Solves `min sum ||dv_j|| s.t. B dv = commanded` under `config.limits` for burns at
+/// `longitudes` (rows the burns cannot move dropped within `negligible`) and flies it with `fly`, which returns where the leg
 /// ends and its residual; with [`Strategy::Shooting`], iterates until row 0 is within
 /// `tol_a` and the others within `tol_elements`. `target_a` (m) scales the round-off test.
 ///
 /// # Errors
 /// The errors of the solver and of `fly`; [`Error::ShootingNotConverged`] at the iteration cap.
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn shoot<const M: usize>(
     b: &DMatrix<f64>,
+    longitudes: &[f64],
     mut commanded: SVector<f64, M>,
     negligible: &SVector<f64, M>,
     config: &PlanConfig,
     target_a: f64,
     mut fly: impl FnMut(&[[f64; 3]]) -> Result<(Waypoint, SVector<f64, M>)>,
 ) -> Result<Shot<M>> {
-    let problem = &mut ImpulseProblem::with_tolerance(b, &commanded, negligible)?;
+    let open = config.limits.open_slots(longitudes);
+    let problem = &mut LimitedProblem::new(b, &commanded, negligible, &config.limits, Some(&open))?;
     let mut iterations = 0;
     let mut best_error = f64::INFINITY;
     let mut continuing = false;
-    let mut solution = solve(problem, &config.solver, None)?;
+    let mut solution = problem.solve(&config.solver, None)?;
     loop {
         iterations += 1;
         let (end, residual) = fly(&solution.dv)?;
@@ -116,10 +119,15 @@ pub(crate) fn shoot<const M: usize>(
                 .map(|d| norm3(d) > ACTIVE_BURN * solution.cost)
                 .collect();
             let dv = problem.shift_along(&solution.dv, &residual, &active)?;
-            problem.certify(&dv, &solution.dual, solution.status, solution.iterations)?
+            // A move that would break a limit (a burn at its cap) is not taken: re-solve.
+            if problem.admits(&dv) {
+                problem.certify(&dv, &solution.dual, solution.status, solution.iterations)?
+            } else {
+                problem.solve(&config.solver, Some(&solution.dual))?
+            }
         } else {
             // Each iteration re-solves the same B with a nearby de: warm-start from its dual.
-            solve(problem, &config.solver, Some(&solution.dual))?
+            problem.solve(&config.solver, Some(&solution.dual))?
         };
     }
 }
