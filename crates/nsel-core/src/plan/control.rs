@@ -3,7 +3,7 @@
 use alloc::vec::Vec;
 use core::f64::consts::TAU;
 
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, Matrix5x3};
 
 use crate::elements::{NonsingularElements, validate_mu};
 use crate::gve::gve_matrix_unchecked;
@@ -58,12 +58,57 @@ pub fn control_matrix(
     elements.validate()?;
     validate_mu(mu)?;
     let longitudes = burn_longitudes(elements.lambda, spacing)?;
+    control_matrix_at(elements, &longitudes, mu)
+}
+
+/// The 5 x 3K control matrix of burns at any true longitudes (rad, e.g. the free locations of
+/// [`crate::plan::free`]): column block j is [`control_block`] at `longitudes[j]`. Eq (90) is the
+/// case of the grid of Eq (95).
+///
+/// # Errors
+/// Invalid elements or `mu`; a result that is not finite.
+pub fn control_matrix_at(
+    elements: &NonsingularElements,
+    longitudes: &[f64],
+    mu: f64,
+) -> Result<DMatrix<f64>> {
+    elements.validate()?;
+    validate_mu(mu)?;
     let mut b = DMatrix::zeros(5, 3 * longitudes.len());
     for (j, &lambda) in longitudes.iter().enumerate() {
-        let g = gve_matrix_unchecked(&elements.with_lambda(lambda), mu);
         b.view_mut((0, 3 * j), (5, 3))
-            .copy_from(&g.fixed_rows::<5>(0));
+            .copy_from(&control_block_unchecked(elements, lambda, mu));
     }
     require_finite_result("the control matrix B", b.iter())?;
     Ok(b)
+}
+
+/// One column block of B (Eqs 70-74): the first five rows of the GVE matrix (Eqs 62-66) at the
+/// frozen `elements` with the true longitude moved to `lambda` (rad). Units: rows a \[m\], xi,
+/// eta, zeta, psi per m/s of (radial, in-track, cross-track) velocity change.
+///
+/// # Errors
+/// Invalid elements or `mu`; a non-finite `lambda` or result.
+pub fn control_block(
+    elements: &NonsingularElements,
+    lambda: f64,
+    mu: f64,
+) -> Result<Matrix5x3<f64>> {
+    elements.validate()?;
+    validate_mu(mu)?;
+    crate::math::require_finite("lambda", lambda)?;
+    let block = control_block_unchecked(elements, lambda, mu);
+    require_finite_result("the control matrix B", block.iter())?;
+    Ok(block)
+}
+
+/// [`control_block`] for validated input.
+pub(crate) fn control_block_unchecked(
+    elements: &NonsingularElements,
+    lambda: f64,
+    mu: f64,
+) -> Matrix5x3<f64> {
+    gve_matrix_unchecked(&elements.with_lambda(lambda), mu)
+        .fixed_rows::<5>(0)
+        .into_owned()
 }

@@ -4,6 +4,8 @@
 //! * [`problem`]: the minimum-fuel problem of Eq (92), `min sum ||dv_j|| s.t. B dv = de`, its scaling,
 //!   its certificate, and its alloc-only conic formulation (no solver dependency);
 //! * [`structured`]: the structured active-set interior-point back end (no_std, the default);
+//! * [`free`]: burns at free true longitudes, by an exchange method on top of [`structured`],
+//!   certified over the continuum;
 //! * [`clarabel_backend`] (feature `clarabel`): the Clarabel back end, the reference;
 //! * [`mod@solve`]: the choice of back end, and [`solve_impulses`] for your own B;
 //! * [`flight`]: correction orbits planned from the executed state, executed exactly.
@@ -14,6 +16,7 @@
 pub mod control;
 pub mod examples;
 pub mod flight;
+pub mod free;
 pub mod problem;
 pub mod rows;
 pub mod solve;
@@ -23,12 +26,13 @@ pub mod target;
 #[cfg(feature = "clarabel")]
 pub mod clarabel_backend;
 
-pub use control::{burn_count, burn_longitudes, control_matrix};
+pub use control::{burn_count, burn_longitudes, control_block, control_matrix, control_matrix_at};
 pub use flight::{
-    Burn, Dynamics, EARTH_RADIUS, ElementErrors, HistorySample, MAX_BURNS, Plan, PlanConfig,
-    RevolutionReport, ShootingOptions, Strategy, TargetTolerance, TwoBody, plan, plan_observed,
-    plan_with,
+    Burn, BurnLocations, Dynamics, EARTH_RADIUS, ElementErrors, HistorySample, MAX_BURNS, Plan,
+    PlanConfig, PrimerCheck, RevolutionReport, ShootingOptions, Strategy, TargetTolerance, TwoBody,
+    plan, plan_observed, plan_with,
 };
+pub use free::{FreeOptions, FreeSolution, certify_continuum, solve_free};
 pub use problem::{ConeSpec, ConicProgram, ImpulseProblem, ImpulseSolution};
 pub use rows::{ELEMENT_NAMES, MAX_ROWS, RowSet};
 pub use solve::{SolverKind, SolverOptions, solve, solve_impulses};

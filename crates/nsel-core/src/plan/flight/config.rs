@@ -63,6 +63,60 @@ impl FromStr for Strategy {
     }
 }
 
+/// Where each correction orbit may place its burns: the seam of [`super::placement`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum BurnLocations {
+    /// The paper's grid of Eq (95), every `burn_spacing` of true longitude.
+    #[default]
+    Grid,
+    /// Anywhere on the orbit: the exchange method of [`crate::plan::free`], started from the grid
+    /// and certified over the continuum.
+    Free,
+}
+
+impl BurnLocations {
+    /// Every placement, in the order of [`BurnLocations::NAMES`].
+    pub const ALL: [Self; 2] = [Self::Grid, Self::Free];
+    /// The names used in scenario files, the CLI and Python.
+    pub const NAMES: [&'static str; 2] = ["grid", "free"];
+
+    /// The name of the placement (`"grid"` or `"free"`).
+    pub fn as_str(self) -> &'static str {
+        Self::NAMES[self as usize]
+    }
+
+    /// What the certificate of a revolution covers: `"grid"` (the burns of the grid) or
+    /// `"continuous"` (every true longitude of the orbit).
+    pub fn certificate(self) -> &'static str {
+        match self {
+            Self::Grid => "grid",
+            Self::Free => "continuous",
+        }
+    }
+}
+
+impl fmt::Display for BurnLocations {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+impl FromStr for BurnLocations {
+    type Err = Error;
+    /// # Errors
+    /// [`Error::UnknownName`] for a name not in [`BurnLocations::NAMES`].
+    fn from_str(name: &str) -> Result<Self> {
+        Self::ALL
+            .into_iter()
+            .find(|s| s.as_str() == name)
+            .ok_or(Error::UnknownName {
+                what: "burn locations",
+                expected: "\"grid\" or \"free\"",
+            })
+    }
+}
+
 /// Stopping rule of the shooting iteration.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -149,6 +203,12 @@ pub struct PlanConfig {
     pub min_radius: f64,
     /// The SOCP back end and its tolerances.
     pub solver: SolverOptions,
+    /// Burns on the grid of `burn_spacing` (default, the paper's) or free; with free locations
+    /// `burn_spacing` sets the starting grid and the scan of [`crate::plan::free`].
+    pub burn_locations: BurnLocations,
+    /// With free locations, whether a burn may sit at the start of an orbit (lambda_0 itself)
+    /// rather than one turn on. Default false.
+    pub burn_at_start: bool,
 }
 
 impl PlanConfig {
@@ -166,6 +226,8 @@ impl PlanConfig {
             tolerance: TargetTolerance::default(),
             min_radius: EARTH_RADIUS,
             solver: SolverOptions::default(),
+            burn_locations: BurnLocations::Grid,
+            burn_at_start: false,
         }
     }
 
@@ -226,6 +288,14 @@ impl PlanConfig {
     /// The same configuration with another strategy.
     pub fn with_strategy(self, strategy: Strategy) -> Self {
         Self { strategy, ..self }
+    }
+
+    /// The same configuration with other burn locations.
+    pub fn with_burn_locations(self, burn_locations: BurnLocations) -> Self {
+        Self {
+            burn_locations,
+            ..self
+        }
     }
 
     /// The same configuration with another solver (default tolerances).

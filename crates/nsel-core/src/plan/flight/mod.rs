@@ -23,6 +23,8 @@
 
 mod config;
 mod dynamics;
+mod placement;
+mod primer;
 mod report;
 mod two_body;
 
@@ -30,19 +32,18 @@ use alloc::vec::Vec;
 use core::ops::ControlFlow;
 
 pub use config::{
-    EARTH_RADIUS, MAX_BURNS, MAX_SHOOTING_ITERATIONS, PlanConfig, ShootingOptions, Strategy,
-    TargetTolerance,
+    BurnLocations, EARTH_RADIUS, MAX_BURNS, MAX_SHOOTING_ITERATIONS, PlanConfig, ShootingOptions,
+    Strategy, TargetTolerance,
 };
 pub use dynamics::{Dynamics, TwoBody};
+pub use primer::PrimerCheck;
 pub use report::{Burn, ElementErrors, HistorySample, MAX_HISTORY_SAMPLES, Plan, RevolutionReport};
 use two_body::{Waypoint, fly, require_perigee};
 
 use crate::math::wrap_pi;
-use crate::plan::control::{burn_longitudes, control_matrix};
-use crate::plan::problem::ImpulseProblem;
-use crate::plan::solve::solve;
 use crate::plan::target::TargetElements;
 use crate::{CartesianState, Error, Result, ShootingStop};
+use placement::placement;
 
 /// Plans and executes `config.revolutions` correction orbits from `initial` towards `target`.
 ///
@@ -144,12 +145,6 @@ const ROUND_OFF_ELEMENTS: f64 = 1e-13;
 /// The shooting error (in units of its tolerances) within which a stalled iteration continues
 /// along its active burns instead of re-solving.
 const CONTINUE_WITHIN: f64 = 1e6;
-/// Burns above this fraction of an orbit's cost are its active burns for the continued shooting.
-const ACTIVE_BURN: f64 = 1e-6;
-
-fn norm3(x: &[f64; 3]) -> f64 {
-    crate::math::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2])
-}
 
 /// Plans one orbit from `here` with the configured strategy, flies it, leaves its burns in `leg`
 /// and moves `here` to the end of the orbit.
@@ -163,22 +158,19 @@ fn correction_orbit(
 ) -> Result<RevolutionReport> {
     let mu = config.mu;
     let start = unwrapped_elements(here, mu)?;
-    let b = control_matrix(&start, config.burn_spacing, mu)?;
-    let longitudes = burn_longitudes(start.lambda, config.burn_spacing)?;
-    let negligible = config.tolerance.rows();
     let mut commanded = target.error_from(&start);
-    let mut problem = ImpulseProblem::with_tolerance(&b, &commanded, &negligible)?;
+    let mut placed = placement(config, &start, &commanded)?;
     let mut iterations = 0;
     let mut best_error = f64::INFINITY;
     let mut continuing = false;
-    let mut solution = solve(&problem, &config.solver, None)?;
+    let mut solution = placed.solve(&commanded, None)?;
     loop {
         iterations += 1;
         leg.clear();
         let end = fly(
             here,
             revolution,
-            &longitudes,
+            placed.longitudes(),
             &solution.dv,
             dynamics,
             mu,
@@ -190,6 +182,19 @@ fn correction_orbit(
         let converged = residual[0].abs() < shooting.tol_a
             && residual.rows(1, 4).amax() < shooting.tol_elements;
         if config.strategy == Strategy::Feedback || converged {
+            // The nonlinear optimality of a free placement, on the exact trajectory.
+            let primer = if config.burn_locations == BurnLocations::Free
+                && config.strategy == Strategy::Shooting
+            {
+                Some(PrimerCheck::of_orbit(
+                    here,
+                    placed.longitudes(),
+                    &solution.dv,
+                    config,
+                )?)
+            } else {
+                None
+            };
             let report = RevolutionReport {
                 revolution,
                 t_start: here.t,
@@ -197,6 +202,8 @@ fn correction_orbit(
                 solution,
                 shooting_iterations: iterations,
                 residual: residual.into(),
+                burn_locations: config.burn_locations,
+                primer,
             };
             *here = end;
             return Ok(report);
@@ -233,18 +240,10 @@ fn correction_orbit(
         continuing |= error > 0.5 * best_error && error <= CONTINUE_WITHIN;
         best_error = best_error.min(error);
         commanded += residual;
-        problem.update_de(&commanded, &negligible)?;
         solution = if continuing {
-            let active: Vec<bool> = solution
-                .dv
-                .iter()
-                .map(|d| norm3(d) > ACTIVE_BURN * solution.cost)
-                .collect();
-            let dv = problem.shift_along(&solution.dv, &residual, &active)?;
-            problem.certify(&dv, &solution.dual, solution.status, solution.iterations)?
+            placed.shift(&commanded, &residual, &solution)?
         } else {
-            // Each iteration re-solves the same B with a nearby de: warm-start from its dual.
-            solve(&problem, &config.solver, Some(&solution.dual))?
+            placed.solve(&commanded, Some(&solution))?
         };
     }
 }

@@ -6,7 +6,8 @@ use alloc::vec::Vec;
 use crate::frames::{FrameVector, Hill, Inertial};
 use crate::kepler::propagate;
 use crate::math::wrap_pi;
-use crate::plan::flight::config::TargetTolerance;
+use crate::plan::flight::config::{BurnLocations, TargetTolerance};
+use crate::plan::flight::primer::PrimerCheck;
 use crate::plan::problem::ImpulseSolution;
 use crate::plan::target::TargetElements;
 use crate::{CartesianState, ClassicalElements, Error, NonsingularElements, Result, SolverStatus};
@@ -30,6 +31,11 @@ pub struct RevolutionReport {
     pub shooting_iterations: usize,
     /// Error left at the end of the orbit, target - achieved, over (a \[m\], xi, eta, zeta, psi).
     pub residual: [f64; 5],
+    /// Where the burns were placed; [`BurnLocations::certificate`] says what the lower bound
+    /// covers (the grid, or every true longitude of the orbit).
+    pub burn_locations: BurnLocations,
+    /// The primer-vector check of the flown orbit (free locations with shooting), else `None`.
+    pub primer: Option<PrimerCheck>,
 }
 
 impl RevolutionReport {
@@ -53,9 +59,10 @@ impl RevolutionReport {
 pub struct Burn {
     /// Revolution number, from 0.
     pub revolution: usize,
-    /// Burn number within the revolution, from 1 (j of Eq 95).
+    /// Burn number within the revolution, from 1: j of Eq (95) on the grid, the order within the
+    /// orbit for free locations.
     pub index: usize,
-    /// Planned true longitude lambda_j, rad (Eq 95), not wrapped.
+    /// Planned true longitude lambda_j, rad (Eq 95, or the free location), not wrapped.
     pub longitude: f64,
     /// Time since the start of the plan, s.
     pub t: f64,

@@ -38,8 +38,13 @@ pub(crate) fn fly(
 ) -> Result<Waypoint> {
     let mut here = *start;
     for (j, (&longitude, dv)) in longitudes.iter().zip(dv).enumerate() {
-        let (t, before) =
-            dynamics.coast_to_true_longitude(&here.state, here.t, here.longitude, longitude)?;
+        // A burn at the longitude already reached (a free burn at the start of the orbit) is
+        // made there, without a coast.
+        let (t, before) = if longitude == here.longitude {
+            (here.t, here.state)
+        } else {
+            dynamics.coast_to_true_longitude(&here.state, here.t, here.longitude, longitude)?
+        };
         let dv_local = FrameVector::<Hill>::new(dv[0], dv[1], dv[2]);
         let dv_inertial = HillFrame::of(&before)?.to_inertial(dv_local);
         let after = before.with_impulse(dv_inertial);

@@ -1,0 +1,124 @@
+//! Real trigonometric polynomials of degree [`DEGREE`] in the true longitude: their coefficients
+//! from equally spaced samples, their values and derivatives, and rigorous bounds on their
+//! derivatives over the whole circle.
+
+use core::f64::consts::TAU;
+
+use crate::math::{cos, sin};
+
+/// The degree of `w^2 ||B^T p||^2` and of `w^2` (see the module docs of [`super`]).
+pub(super) const DEGREE: usize = 4;
+/// Samples that determine a polynomial of [`DEGREE`]: 2 DEGREE + 1.
+pub(super) const SAMPLES: usize = 2 * DEGREE + 1;
+
+/// `F(l) = a0 + sum_{j=1}^{DEGREE} (a_j cos(j l) + b_j sin(j l))`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct TrigPoly {
+    a0: f64,
+    a: [f64; DEGREE],
+    b: [f64; DEGREE],
+}
+
+/// `cos(j l)` and `sin(j l)`, j = 1..DEGREE, by the angle-addition recurrence.
+fn harmonics(l: f64) -> ([f64; DEGREE], [f64; DEGREE]) {
+    let (s1, c1) = (sin(l), cos(l));
+    let (mut c, mut s) = ([c1; DEGREE], [s1; DEGREE]);
+    for j in 1..DEGREE {
+        c[j] = c[j - 1] * c1 - s[j - 1] * s1;
+        s[j] = s[j - 1] * c1 + c[j - 1] * s1;
+    }
+    (c, s)
+}
+
+impl TrigPoly {
+    /// The sample points `l_s = 2 pi s / SAMPLES`, s = 0..SAMPLES.
+    pub(super) fn nodes() -> [f64; SAMPLES] {
+        core::array::from_fn(|s| TAU * s as f64 / SAMPLES as f64)
+    }
+
+    /// The polynomial through `values[s] = F(l_s)` at [`TrigPoly::nodes`] (the discrete Fourier
+    /// transform, exact for degree <= DEGREE up to round-off).
+    pub(super) fn from_samples(values: &[f64; SAMPLES]) -> Self {
+        let n = SAMPLES as f64;
+        let mut p = Self {
+            a0: values.iter().sum::<f64>() / n,
+            a: [0.0; DEGREE],
+            b: [0.0; DEGREE],
+        };
+        for (&l, &f) in Self::nodes().iter().zip(values) {
+            let (c, s) = harmonics(l);
+            for j in 0..DEGREE {
+                p.a[j] += 2.0 * f * c[j] / n;
+                p.b[j] += 2.0 * f * s[j] / n;
+            }
+        }
+        p
+    }
+
+    /// `self - k other`.
+    pub(super) fn minus_scaled(&self, k: f64, other: &Self) -> Self {
+        Self {
+            a0: self.a0 - k * other.a0,
+            a: core::array::from_fn(|j| self.a[j] - k * other.a[j]),
+            b: core::array::from_fn(|j| self.b[j] - k * other.b[j]),
+        }
+    }
+
+    /// `sum_j j^k (|a_j| + |b_j|)` (plus `|a0|` for k = 0): a bound on `|F^(k)|` over the circle,
+    /// since each harmonic's k-th derivative is at most `j^k sqrt(a_j^2 + b_j^2)`.
+    pub(super) fn derivative_bound(&self, k: i32) -> f64 {
+        let harmonics: f64 = (0..DEGREE)
+            .map(|j| ((j + 1) as f64).powi(k) * (self.a[j].abs() + self.b[j].abs()))
+            .sum();
+        if k == 0 {
+            harmonics + self.a0.abs()
+        } else {
+            harmonics
+        }
+    }
+
+    /// `[F, F', F'', F''']` at `l`.
+    pub(super) fn derivatives(&self, l: f64) -> [f64; 4] {
+        let (c, s) = harmonics(l);
+        let mut out = [self.a0, 0.0, 0.0, 0.0];
+        for j in 0..DEGREE {
+            let k = (j + 1) as f64;
+            let (even, odd) = (
+                self.a[j] * c[j] + self.b[j] * s[j],
+                self.b[j] * c[j] - self.a[j] * s[j],
+            );
+            out[0] += even;
+            out[1] += k * odd;
+            out[2] -= k * k * even;
+            out[3] -= k * k * k * odd;
+        }
+        out
+    }
+
+    /// `F(l)`.
+    pub(super) fn value(&self, l: f64) -> f64 {
+        self.derivatives(l)[0]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn samples_recover_a_polynomial_and_its_derivatives() {
+        let exact = |l: f64| 0.3 + 2.0 * cos(l) - sin(3.0 * l) + 0.25 * cos(4.0 * l);
+        let values = TrigPoly::nodes().map(exact);
+        let p = TrigPoly::from_samples(&values);
+        for l in [0.1, 1.7, -2.5, 40.0] {
+            let d = p.derivatives(l);
+            assert!((d[0] - exact(l)).abs() < 1e-14);
+            let d1 = -2.0 * sin(l) - 3.0 * cos(3.0 * l) - sin(4.0 * l);
+            assert!((d[1] - d1).abs() < 1e-13);
+            let d3 = 2.0 * sin(l) + 27.0 * cos(3.0 * l) + 16.0 * sin(4.0 * l);
+            assert!((d[3] - d3).abs() < 1e-12);
+        }
+        assert!((p.derivative_bound(0) - 3.55).abs() < 1e-13);
+        assert!((p.derivative_bound(4) - (2.0 + 81.0 + 64.0)).abs() < 1e-11);
+    }
+}
