@@ -3,9 +3,10 @@
 use nalgebra::Vector5;
 use nsel_core::plan::examples::paper_example;
 use nsel_core::plan::{
-    FreeOptions, ImpulseProblem, SolverOptions, control_matrix, solve, solve_free,
+    BurnLocations, FreeOptions, ImpulseProblem, PlanConfig, SolverOptions, Strategy,
+    control_matrix, plan, solve, solve_free,
 };
-use nsel_core::{MU_EARTH, NonsingularElements};
+use nsel_core::{CartesianState, MU_EARTH, NonsingularElements};
 
 fn first_orbit(k: u32) -> (NonsingularElements, Vector5<f64>, f64) {
     let ex = paper_example(k).unwrap();
@@ -53,4 +54,95 @@ fn example3_first_orbit_free_beats_the_fine_grid_and_is_certified() {
     assert!(s.cost <= grid);
     assert!(s.gap() <= 1e-9 * s.cost, "{}", s.relative_gap());
     assert!(free.longitudes.len() <= 4);
+}
+
+#[test]
+fn example3_fine_grid_lies_between_free_and_coarser_grid() {
+    let (start, de, spacing) = first_orbit(3);
+    let free = solve_free(
+        &start,
+        &de,
+        &Vector5::zeros(),
+        MU_EARTH,
+        &FreeOptions::new(spacing),
+        &SolverOptions::default(),
+        None,
+    )
+    .unwrap();
+    let (n3600, n36000) = (grid_cost(&start, &de, 3600), grid_cost(&start, &de, 36000));
+    eprintln!(
+        "free {} 36000 {} 3600 {}",
+        free.solution.cost, n36000, n3600
+    );
+    // The grids' optima are upper bounds on the continuous one; the free cost is within its
+    // certified gap of that optimum.
+    assert!(free.solution.lower_bound <= n36000 && n36000 <= n3600);
+    assert!(free.solution.cost <= n36000 * (1.0 + 1e-9));
+}
+
+#[test]
+fn example2_first_orbit_free_burns_at_the_apsides() {
+    let (start, de, spacing) = first_orbit(2);
+    let free = solve_free(
+        &start,
+        &de,
+        &Vector5::new(1.0, 1e-9, 1e-9, 1e-9, 1e-9),
+        MU_EARTH,
+        &FreeOptions::new(spacing),
+        &SolverOptions::default(),
+        None,
+    )
+    .unwrap();
+    let degrees: Vec<f64> = free.longitudes.iter().map(|l| l.to_degrees()).collect();
+    eprintln!(
+        "{degrees:?} {} {}",
+        free.solution.cost, free.solution.lower_bound
+    );
+    assert_eq!(free.longitudes.len(), 2);
+    // Perigee at 0 deg (argp = raan = 0), apogee at 180 deg.
+    for (d, apsis) in degrees.iter().zip([180.0, 360.0]) {
+        assert!((d - apsis).abs() < 1e-3, "{d}");
+    }
+    assert!(free.solution.gap() <= 1e-9 * free.solution.cost);
+}
+
+/// One orbit of shooting with free burn locations (a burn at the start allowed or not).
+fn shoot_free(k: u32, burn_at_start: bool) -> nsel_core::plan::Plan {
+    let ex = paper_example(k).unwrap();
+    let init = CartesianState::from_classical(&ex.initial, MU_EARTH).unwrap();
+    let config = PlanConfig {
+        burn_at_start,
+        ..PlanConfig::new(ex.burn_spacing, 1)
+            .with_strategy(Strategy::Shooting)
+            .with_burn_locations(BurnLocations::Free)
+    };
+    plan(&init, &ex.target_elements().unwrap(), &config).unwrap()
+}
+
+#[test]
+fn one_orbit_shooting_with_free_locations() {
+    for (k, start) in [(2, false), (3, false), (3, true)] {
+        let p = shoot_free(k, start);
+        let r = &p.revolutions[0];
+        let primer = r.primer.unwrap();
+        let longitudes: Vec<f64> = p.burns.iter().map(|b| b.longitude.to_degrees()).collect();
+        eprintln!(
+            "example {k} start {start}: {:.9} m/s, {} solves, burns {longitudes:?}, {primer:?}",
+            p.total_dv(),
+            r.shooting_iterations
+        );
+        assert!(p.converged());
+        assert_eq!(r.burn_locations.certificate(), "continuous");
+        assert!(primer.max_norm.is_finite() && primer.max_norm >= 1.0 - 1e-6);
+        if k == 2 {
+            // The exact two-impulse transfer, and the primer condition holds on the flown orbit.
+            assert!((p.total_dv() - 15.3544).abs() <= 1e-4 * 15.3544);
+            assert!(primer.holds(1e-6), "{primer:?}");
+        } else {
+            // Below the grid's one-orbit shooting cost; the fixed point is not the nonlinear
+            // optimum over placement: the primer exceeds 1 (reported, see the README).
+            assert!(p.total_dv() < 16.765);
+            assert!(!primer.holds(1e-3), "{primer:?}");
+        }
+    }
 }

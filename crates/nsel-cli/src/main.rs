@@ -13,7 +13,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand, ValueEnum};
-use nsel_core::plan::{SolverKind, Strategy};
+use nsel_core::plan::{BurnLocations, SolverKind, Strategy};
 use nsel_core::validation::{linear_map_accuracy, table1_chief, table1_deputy};
 use nsel_scenario::{Epoch, Scenario, ScenarioError, SimError, messages, propagate, report};
 
@@ -84,6 +84,10 @@ struct PlanArgs {
     /// Override the scenario's SOCP solver.
     #[arg(long, value_enum)]
     solver: Option<SolverArg>,
+    /// Override the scenario's burn locations: the grid of burn_spacing_deg, or free (anywhere on
+    /// the orbit, certified over the continuum).
+    #[arg(long, value_enum)]
+    burn_locations: Option<BurnLocationsArg>,
     /// OEM sample step, s (with --format oem).
     #[arg(long, default_value_t = 600.0, value_name = "S")]
     step_s: f64,
@@ -131,6 +135,14 @@ enum StrategyArg {
     Feedback,
     /// Iterate each orbit on the exact trajectory until it ends on the target.
     Shooting,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+enum BurnLocationsArg {
+    /// The paper's grid of burn_spacing_deg (Eq 95).
+    Grid,
+    /// Anywhere on the orbit (exchange method), started from that grid.
+    Free,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -218,6 +230,12 @@ fn run_plan(args: &PlanArgs) -> Result<(), Failure> {
         scenario.config.strategy = match s {
             StrategyArg::Feedback => Strategy::Feedback,
             StrategyArg::Shooting => Strategy::Shooting,
+        };
+    }
+    if let Some(b) = args.burn_locations {
+        scenario.config.burn_locations = match b {
+            BurnLocationsArg::Grid => BurnLocations::Grid,
+            BurnLocationsArg::Free => BurnLocations::Free,
         };
     }
     if let Some(s) = args.solver {

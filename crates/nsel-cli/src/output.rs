@@ -3,7 +3,7 @@
 use std::fmt::Write;
 
 use nsel_core::Result;
-use nsel_core::plan::{Plan, burn_count};
+use nsel_core::plan::{BurnLocations, Plan, burn_count};
 use nsel_core::validation::AccuracyReport;
 use nsel_scenario::Scenario;
 
@@ -42,6 +42,23 @@ pub fn plan_table(scenario: &Scenario, plan: &Plan) -> Result<String> {
             r.solution.iterations,
             r.shooting_iterations
         );
+        if r.burn_locations == BurnLocations::Free {
+            let _ = write!(
+                s,
+                "      (free burn locations, certificate: {}",
+                r.burn_locations.certificate()
+            );
+            if let Some(p) = r.primer {
+                let _ = write!(
+                    s,
+                    "; primer vector: max |p| = {:.6} at {:.4} deg, burn residual {:.2e}",
+                    p.max_norm,
+                    p.at_longitude.to_degrees(),
+                    p.burn_residual
+                );
+            }
+            let _ = writeln!(s, ")");
+        }
         if !r.solution.dropped.is_empty() {
             let _ = writeln!(
                 s,

@@ -7,8 +7,8 @@ use std::path::PathBuf;
 use std::ops::ControlFlow;
 
 use nsel_core::plan::{
-    ElementErrors, HistorySample, Plan, PlanConfig, SolverKind, Strategy, TargetElements,
-    burn_count,
+    BurnLocations, ElementErrors, HistorySample, Plan, PlanConfig, SolverKind, Strategy,
+    TargetElements, burn_count,
 };
 use nsel_core::{CartesianState, MU_EARTH};
 use nsel_scenario::messages::{creation_date_now, plan_oem, plan_opm};
@@ -28,6 +28,10 @@ use crate::errors::{CoreError, CoreResultExt, invalid_input, scenario_error};
 const DEG_TO_RAD: f64 = PI / 180.0;
 
 fn parse_solver(s: &str) -> PyResult<SolverKind> {
+    s.parse().map_err(|e| invalid_input(format!("{s:?}: {e}")))
+}
+
+fn parse_burn_locations(s: &str) -> PyResult<BurnLocations> {
     s.parse().map_err(|e| invalid_input(format!("{s:?}: {e}")))
 }
 
@@ -122,6 +126,8 @@ fn state_out<'py>(py: Python<'py>, s: &CartesianState) -> StateArrays<'py> {
 /// mass_kg, isp_s : float or None, optional
 ///     The spacecraft's mass at the start [kg] and its thrusters' specific impulse [s]: needed by
 ///     `Plan.to_opm` (MAN_DELTA_MASS).
+/// burn_locations : {"grid", "free"}, optional
+///     "grid" (the paper's burns every burn_spacing_deg) or "free" (anywhere on the orbit).
 ///
 /// Raises
 /// ------
@@ -160,7 +166,7 @@ impl PyScenario {
 #[pymethods]
 impl PyScenario {
     #[new]
-    #[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback", solver = "structured", name = None, epoch = None, mass_kg = None, isp_s = None))]
+    #[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback", solver = "structured", name = None, epoch = None, mass_kg = None, isp_s = None, burn_locations = "grid"))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         initial: &Bound<'_, PyAny>,
@@ -174,6 +180,7 @@ impl PyScenario {
         epoch: Option<&str>,
         mass_kg: Option<f64>,
         isp_s: Option<f64>,
+        burn_locations: &str,
     ) -> PyResult<Self> {
         let epoch = epoch
             .map(|text| Epoch::parse(text).map_err(|e| invalid_input(format!("epoch: {e}"))))
@@ -189,6 +196,7 @@ impl PyScenario {
         let config = PlanConfig {
             mu,
             strategy: parse_strategy(strategy)?,
+            burn_locations: parse_burn_locations(burn_locations)?,
             ..PlanConfig::new(burn_spacing_deg * DEG_TO_RAD, revolutions)
         }
         .with_solver(parse_solver(solver)?);
@@ -374,7 +382,7 @@ impl PyScenario {
 /// A planned and executed maneuver sequence, from `nsel.plan(...)` or `Scenario.plan()`.
 ///
 /// Per revolution (R correction orbits): `revolution_costs`, `lower_bounds`, `gaps`, `statuses`,
-/// `iterations`, `shooting_iterations`, `residuals`. Per burn (N burns in all): `burn_revolution`,
+/// `iterations`, `shooting_iterations`, `residuals`, `certificates`, `primer_max`. Per burn (N burns in all): `burn_revolution`,
 /// `burn_index`, `burn_longitude`, `burn_time`, `dv_rtn`, `dv_inertial`, `dv_magnitude`. Along the
 /// trajectory: `history_time`, `history_classical`, `history_nonsingular`, `history_error`.
 /// `to_json()` is exactly the command line's `--format json`; `plot()` draws its figures.
@@ -450,6 +458,26 @@ impl PyPlan {
     #[getter]
     fn gaps<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         vec_out(py, self.per_revolution(|r| r.solution.gap()))
+    }
+
+    /// What each orbit's lower bound covers: "grid" or "continuous" (free burn locations).
+    #[getter]
+    fn certificates(&self) -> Vec<&'static str> {
+        self.plan
+            .revolutions
+            .iter()
+            .map(|r| r.burn_locations.certificate())
+            .collect()
+    }
+
+    /// Largest primer-vector magnitude over each flown orbit (free locations with shooting: at
+    /// most 1 at a nonlinear optimum), NaN where not checked, (R,).
+    #[getter]
+    fn primer_max<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        vec_out(
+            py,
+            self.per_revolution(|r| r.primer.map_or(f64::NAN, |p| p.max_norm)),
+        )
     }
 
     /// Solver status of each orbit ("solved", ...).
@@ -744,6 +772,9 @@ impl PyPlan {
 ///     The epoch of the start with its time scale, for `Plan.to_opm` and `Plan.to_oem`.
 /// mass_kg, isp_s : float or None, optional
 ///     Mass at the start [kg] and specific impulse [s], for `Plan.to_opm`.
+/// burn_locations : {"grid", "free"}, optional
+///     "grid" (the paper's burns every burn_spacing_deg) or "free" (anywhere on the orbit, by an
+///     exchange method started from that grid, certified over the continuum).
 ///
 /// Returns
 /// -------
@@ -759,7 +790,7 @@ impl PyPlan {
 /// SolverError
 ///     The conic solver failed; ShootingError if shooting did not converge.
 #[pyfunction]
-#[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback", solver = "structured", epoch = None, mass_kg = None, isp_s = None))]
+#[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback", solver = "structured", epoch = None, mass_kg = None, isp_s = None, burn_locations = "grid"))]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn plan(
     py: Python<'_>,
@@ -773,6 +804,7 @@ pub(crate) fn plan(
     epoch: Option<&str>,
     mass_kg: Option<f64>,
     isp_s: Option<f64>,
+    burn_locations: &str,
 ) -> PyResult<PyPlan> {
     PyScenario::new(
         initial,
@@ -786,6 +818,7 @@ pub(crate) fn plan(
         epoch,
         mass_kg,
         isp_s,
+        burn_locations,
     )?
     .run(py)
 }

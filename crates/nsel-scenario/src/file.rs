@@ -84,6 +84,8 @@ pub(crate) struct PlanTable {
     pub revolutions: Option<i64>,
     pub strategy: Option<String>,
     pub solver: Option<String>,
+    pub burn_locations: Option<String>,
+    pub burn_at_start: Option<bool>,
     pub min_radius_km: Option<f64>,
     pub min_burn_m_s: Option<f64>,
 }

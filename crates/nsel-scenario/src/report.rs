@@ -24,6 +24,8 @@ pub struct PlanReport {
     pub dynamics: &'static str,
     /// "structured" or "clarabel".
     pub solver: &'static str,
+    /// "grid" (burns on the grid of `burn_spacing_deg`) or "free" (anywhere on the orbit).
+    pub burn_locations: &'static str,
     /// Gravitational parameter, km^3/s^2.
     pub mu_km3_s2: f64,
     /// Burn spacing, deg.
@@ -76,6 +78,16 @@ pub struct RevolutionJson {
     /// Elements the orbit's burns cannot move, left out of its solve (their requested change was
     /// within the tolerance).
     pub dropped_elements: Vec<&'static str>,
+    /// What the lower bound covers: "grid" (the burns of the grid) or "continuous" (every true
+    /// longitude of the orbit, free locations).
+    pub certificate: &'static str,
+    /// Free locations with shooting: the largest primer-vector magnitude over the flown orbit
+    /// (at most 1 at a nonlinear optimum); absent otherwise.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub primer_max: Option<f64>,
+    /// With `primer_max`: how far the burns' directions are from one primer vector.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub primer_burn_residual: Option<f64>,
 }
 
 /// When a plan counts as converged.
@@ -92,7 +104,8 @@ pub struct ToleranceJson {
 pub struct BurnJson {
     /// Orbit number, from 0.
     pub revolution: usize,
-    /// Burn number within the orbit, from 1.
+    /// Burn number within the orbit, from 1: j of Eq (95) on the grid; for free locations, the
+    /// burn's order within the orbit (its true longitude is `longitude_deg`).
     pub index: usize,
     /// Planned true longitude, deg (not wrapped).
     pub longitude_deg: f64,
@@ -193,6 +206,7 @@ pub fn plan_report(scenario: &Scenario, plan: &Plan) -> nsel_core::Result<PlanRe
         strategy: config.strategy.as_str(),
         dynamics: scenario.dynamics.model.as_str(),
         solver: config.solver.kind.as_str(),
+        burn_locations: config.burn_locations.as_str(),
         mu_km3_s2: config.mu * 1e-9,
         burn_spacing_deg: config.burn_spacing * RAD_TO_DEG,
         burns_per_revolution: nsel_core::plan::burn_count(config.burn_spacing)?,
@@ -216,6 +230,9 @@ pub fn plan_report(scenario: &Scenario, plan: &Plan) -> nsel_core::Result<PlanRe
                 shooting_iterations: r.shooting_iterations,
                 residual: r.residual,
                 dropped_elements: r.solution.dropped.names().collect(),
+                certificate: r.burn_locations.certificate(),
+                primer_max: r.primer.map(|p| p.max_norm),
+                primer_burn_residual: r.primer.map(|p| p.burn_residual),
             })
             .collect(),
         burns: plan

@@ -5,7 +5,8 @@ use std::path::{Path, PathBuf};
 use nsel_ccsds::Epoch;
 use nsel_core::plan::examples::paper_example;
 use nsel_core::plan::{
-    Plan, PlanConfig, RevolutionReport, SolverKind, Strategy, TargetElements, TwoBody, plan_with,
+    BurnLocations, Plan, PlanConfig, RevolutionReport, SolverKind, Strategy, TargetElements,
+    TwoBody, plan_with,
 };
 use nsel_core::{CartesianState, ClassicalElements, MU_EARTH, Num};
 
@@ -622,6 +623,12 @@ impl Builder {
                     .map_err(|e| self.value_error("plan.solver", format!("{s:?}: {e}")))?,
             );
         }
+        if let Some(s) = &p.burn_locations {
+            config.burn_locations = s
+                .parse::<BurnLocations>()
+                .map_err(|e| self.value_error("plan.burn_locations", format!("{s:?}: {e}")))?;
+        }
+        config.burn_at_start = p.burn_at_start.unwrap_or(false);
         if let Some(r) = p.min_radius_km {
             config.min_radius =
                 self.ranged("plan.min_radius_km", Some(r), |x| x >= 0.0, "must be >= 0")? * 1e3;

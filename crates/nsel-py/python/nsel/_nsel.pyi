@@ -11,6 +11,7 @@ _F64: TypeAlias = NDArray[np.float64]
 _I64: TypeAlias = NDArray[np.int64]
 _Strategy: TypeAlias = Literal["feedback", "shooting"]
 _Solver: TypeAlias = Literal["structured", "clarabel"]
+_BurnLocations: TypeAlias = Literal["grid", "free"]
 _Model: TypeAlias = Literal["perturbed", "two-body"]
 
 __all__ = [
@@ -148,6 +149,7 @@ class Scenario:
         epoch: str | None = None,
         mass_kg: float | None = None,
         isp_s: float | None = None,
+        burn_locations: _BurnLocations = "grid",
     ) -> Scenario: ...
     @staticmethod
     def from_file(path: str | PathLike[str]) -> Scenario: ...
@@ -192,6 +194,10 @@ class Plan:
     def lower_bounds(self) -> _F64: ...
     @property
     def gaps(self) -> _F64: ...
+    @property
+    def certificates(self) -> list[str]: ...
+    @property
+    def primer_max(self) -> _F64: ...
     @property
     def statuses(self) -> list[str]: ...
     @property
@@ -257,6 +263,7 @@ def plan(
     epoch: str | None = None,
     mass_kg: float | None = None,
     isp_s: float | None = None,
+    burn_locations: _BurnLocations = "grid",
 ) -> Plan: ...
 
 # CCSDS messages.
