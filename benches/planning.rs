@@ -2,7 +2,8 @@
 //! building B, the single-orbit solve with each back end (and the structured solver's warm start),
 //! the full 3-revolution feedback with exact execution (structured solver), the one-orbit plan of
 //! Example 3 at N = 72, and feedback over 100, 400 and 1600 revolutions at N = 12 (the time should
-//! grow linearly in the revolutions).
+//! grow linearly in the revolutions), and the free-location first orbit of Example 3 (the exchange
+//! method from the N = 72 grid) against the N = 72 grid solve, in one group.
 //! Run with `cargo bench -p nsel --bench planning`.
 
 use std::f64::consts::PI;
@@ -12,8 +13,8 @@ use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use nalgebra::{DMatrix, Vector5};
 use nsel::plan::examples::paper_example;
 use nsel::plan::{
-    ImpulseProblem, PlanConfig, SolverKind, StructuredOptions, control_matrix, plan,
-    solve_impulses, solve_structured,
+    FreeOptions, ImpulseProblem, PlanConfig, SolverKind, SolverOptions, StructuredOptions,
+    control_matrix, plan, solve_free, solve_impulses, solve_structured,
 };
 use nsel::{CartesianState, MU_EARTH, NonsingularElements};
 
@@ -134,8 +135,44 @@ fn bench_revolutions(c: &mut Criterion) {
     g.finish();
 }
 
+/// Example 3's first orbit with free burn locations (exchange from the N = 72 grid, certified over
+/// the continuum) against the N = 72 grid solve alone (`solve_impulses`, as in `solve_structured`).
+fn bench_free(c: &mut Criterion) {
+    let mut g = c.benchmark_group("free_first_orbit");
+    let (n0, de) = first_orbit();
+    let (b, _) = first_orbit_matrix(5.0);
+    g.bench_function("grid_72", |bench| {
+        bench.iter(|| {
+            solve_impulses(
+                black_box(&b),
+                black_box(de.as_slice()),
+                SolverKind::Structured,
+            )
+            .unwrap()
+        })
+    });
+    let options = FreeOptions::new(5.0 * PI / 180.0);
+    let solver = SolverOptions::default();
+    g.bench_function("free", |bench| {
+        bench.iter(|| {
+            solve_free(
+                black_box(&n0),
+                black_box(&de),
+                &Vector5::zeros(),
+                MU_EARTH,
+                &options,
+                &solver,
+                None,
+            )
+            .unwrap()
+        })
+    });
+    g.finish();
+}
+
 criterion_group!(
     benches,
+    bench_free,
     bench_control_matrix,
     bench_solve,
     bench_warm_start,

@@ -146,3 +146,45 @@ fn one_orbit_shooting_with_free_locations() {
         }
     }
 }
+
+#[test]
+fn free_never_costs_more_than_the_grid_it_starts_from() {
+    for k in 1..=3 {
+        let (start, de, spacing) = first_orbit(k);
+        let tol = Vector5::new(1.0, 1e-9, 1e-9, 1e-9, 1e-9);
+        let b = control_matrix(&start, spacing, MU_EARTH).unwrap();
+        let grid = solve(
+            &ImpulseProblem::with_tolerance(&b, &de, &tol).unwrap(),
+            &SolverOptions::default(),
+            None,
+        )
+        .unwrap();
+        let free = solve_free(
+            &start,
+            &de,
+            &tol,
+            MU_EARTH,
+            &FreeOptions::new(spacing),
+            &SolverOptions::default(),
+            None,
+        )
+        .unwrap();
+        let active = grid
+            .dv
+            .iter()
+            .filter(|d| d.iter().any(|x| x.abs() > 1e-6 * grid.cost))
+            .count();
+        eprintln!(
+            "| Example {k} | {} | {:.9} | {:.9} | {} | {:.9} | {:.9} |",
+            active,
+            grid.cost,
+            grid.lower_bound,
+            free.longitudes.len(),
+            free.solution.cost,
+            free.solution.lower_bound
+        );
+        assert!(free.solution.cost <= grid.cost * (1.0 + 1e-12));
+        assert!(free.solution.lower_bound <= free.solution.cost);
+        assert!(free.solution.gap() <= 1e-9 * free.solution.cost);
+    }
+}
