@@ -149,6 +149,8 @@ class Scenario:
         epoch: str | None = None,
         mass_kg: float | None = None,
         isp_s: float | None = None,
+        dynamics: Dynamics | None = None,
+        spacecraft: Spacecraft | None = None,
         burn_locations: _BurnLocations = "grid",
     ) -> Scenario: ...
     @staticmethod
@@ -263,6 +265,8 @@ def plan(
     epoch: str | None = None,
     mass_kg: float | None = None,
     isp_s: float | None = None,
+    dynamics: Dynamics | None = None,
+    spacecraft: Spacecraft | None = None,
     burn_locations: _BurnLocations = "grid",
 ) -> Plan: ...
 
