@@ -132,7 +132,7 @@ impl FreeOptions {
 
     /// `l` moved by whole turns into the orbit's range of longitudes from `lambda0` (module docs).
     pub fn place(&self, lambda0: f64, l: f64) -> f64 {
-        let turn = (l - lambda0).rem_euclid(TAU);
+        let turn = crate::math::wrap_two_pi(l - lambda0);
         if self.burn_at_start || turn > 0.0 {
             lambda0 + turn
         } else {

@@ -68,7 +68,9 @@ impl TrigPoly {
     /// since each harmonic's k-th derivative is at most `j^k sqrt(a_j^2 + b_j^2)`.
     pub(super) fn derivative_bound(&self, k: i32) -> f64 {
         let harmonics: f64 = (0..DEGREE)
-            .map(|j| ((j + 1) as f64).powi(k) * (self.a[j].abs() + self.b[j].abs()))
+            .map(|j| {
+                (0..k).fold(1.0, |x, _| x * (j + 1) as f64) * (self.a[j].abs() + self.b[j].abs())
+            })
             .sum();
         if k == 0 {
             harmonics + self.a0.abs()
