@@ -246,6 +246,12 @@ pub enum Error {
         /// The valid names, in words.
         expected: &'static str,
     },
+    /// A combination of settings nsel does not plan (yet), named in words.
+    #[error("not supported: {what}")]
+    Unsupported {
+        /// The combination.
+        what: &'static str,
+    },
     /// The conic solver rejected its settings or data; the message is the solver's own.
     #[error("the solver rejected the problem: {message}")]
     SolverSetup {

@@ -216,7 +216,8 @@ impl From<CoreError> for PyErr {
                 | Error::Revolutions { .. }
                 | Error::TooManyBurns { .. }
                 | Error::SubSurface { .. }
-                | Error::UnknownName { .. } => &ex.invalid_input,
+                | Error::UnknownName { .. }
+                | Error::Unsupported { .. } => &ex.invalid_input,
                 // A variant added to the core later: still an nsel error.
                 _ => &ex.nsel,
             },

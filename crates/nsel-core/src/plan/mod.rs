@@ -4,6 +4,8 @@
 //! * [`problem`]: the minimum-fuel problem of Eq (92), `min sum ||dv_j|| s.t. B dv = de`, its scaling,
 //!   its certificate, and its alloc-only conic formulation (no solver dependency);
 //! * [`structured`]: the structured active-set interior-point back end (no_std, the default);
+//! * [`free`]: burns at free true longitudes, by an exchange method on top of [`structured`],
+//!   certified over the continuum;
 //! * [`clarabel_backend`] (feature `clarabel`): the Clarabel back end, the reference;
 //! * [`limits`]: operational limits (per-burn cap, axes, per-axis caps, windows) applied to the
 //!   problem, the smallest feasible cap, and their dispatch to the back ends;
@@ -18,6 +20,7 @@ pub mod control;
 pub mod dispersion;
 pub mod examples;
 pub mod flight;
+pub mod free;
 pub mod limits;
 pub mod problem;
 pub mod rows;
@@ -28,12 +31,13 @@ pub mod target;
 #[cfg(feature = "clarabel")]
 pub mod clarabel_backend;
 
-pub use control::{burn_count, burn_longitudes, control_matrix};
+pub use control::{burn_count, burn_longitudes, control_block, control_matrix, control_matrix_at};
 pub use flight::{
-    Burn, Dynamics, EARTH_RADIUS, ElementErrors, HistorySample, MAX_BURNS, Plan, PlanConfig,
-    RevolutionReport, ShootingOptions, Strategy, TargetTolerance, TwoBody, plan, plan_observed,
-    plan_with,
+    Burn, BurnLocations, Dynamics, EARTH_RADIUS, ElementErrors, HistorySample, MAX_BURNS, Plan,
+    PlanConfig, PrimerCheck, RevolutionReport, ShootingOptions, Strategy, TargetTolerance, TwoBody,
+    plan, plan_observed, plan_with,
 };
+pub use free::{FreeOptions, FreeSolution, certify_continuum, solve_free};
 pub use limits::{Axes, LimitedProblem, Limits, MinCap, Windows, min_feasible_cap};
 pub use problem::{ConeSpec, ConicProgram, ImpulseProblem, ImpulseSolution};
 pub use rows::{ELEMENT_NAMES, MAX_ROWS, RowSet};

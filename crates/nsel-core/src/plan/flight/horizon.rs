@@ -20,8 +20,9 @@ use nalgebra::{SVector, Vector6};
 use crate::kepler::mean_longitude;
 use crate::math::wrap_pi;
 use crate::plan::control::phase::{PHASE_ROW, horizon_matrix};
-use crate::plan::flight::config::{PlanConfig, Strategy};
+use crate::plan::flight::config::{BurnLocations, PlanConfig, Strategy};
 use crate::plan::flight::dynamics::Dynamics;
+use crate::plan::flight::placement::GridPlacement;
 use crate::plan::flight::report::{Burn, RevolutionReport};
 use crate::plan::flight::shooting::shoot;
 use crate::plan::flight::two_body::{Waypoint, fly};
@@ -59,6 +60,11 @@ pub(crate) fn fly_horizon(
     dynamics: &dyn Dynamics,
     observer: &mut dyn FnMut(&RevolutionReport) -> ControlFlow<()>,
 ) -> Result<()> {
+    if config.burn_locations == BurnLocations::Free {
+        return Err(Error::Unsupported {
+            what: "free burn locations with a phase target (use the grid)",
+        });
+    }
     let mu = config.mu;
     let five = config.tolerance.rows();
     let negligible = SVector::<f64, 6>::from_fn(|i, _| {
@@ -123,18 +129,17 @@ pub(crate) fn fly_horizon(
             }
             Ok(end)
         };
-        let shot = shoot(
-            &horizon.b,
-            &horizon.longitudes,
-            commanded,
-            &negligible,
+        let mut placed = GridPlacement::new(
             config,
-            target.a(),
-            |dv| {
-                let end = fly_leg(&from, dv, predicting, &mut leg, &mut ends)?;
-                Ok((end, residual6(target, l0, &end, mu)?))
-            },
+            &horizon.b,
+            horizon.longitudes.clone(),
+            &commanded,
+            negligible,
         )?;
+        let shot = shoot(&mut placed, commanded, config, target.a(), |_, dv| {
+            let end = fly_leg(&from, dv, predicting, &mut leg, &mut ends)?;
+            Ok((end, residual6(target, l0, &end, mu)?))
+        })?;
         let end = if predicting {
             fly_leg(here, &shot.solution.dv, false, &mut leg, &mut ends)?
         } else {
@@ -151,6 +156,8 @@ pub(crate) fn fly_horizon(
                 solution: restricted(&shot.solution, slots, horizon_cost),
                 shooting_iterations: shot.iterations,
                 residual: target.error_from(&unwrapped_elements(end, mu)?).into(),
+                burn_locations: config.burn_locations,
+                primer: None,
             };
             t_start = end.t;
             if observer(&report).is_break() {

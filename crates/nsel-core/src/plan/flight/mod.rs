@@ -24,6 +24,8 @@
 mod config;
 mod dynamics;
 mod horizon;
+mod placement;
+mod primer;
 mod report;
 mod shooting;
 mod two_body;
@@ -32,17 +34,18 @@ use alloc::vec::Vec;
 use core::ops::ControlFlow;
 
 pub use config::{
-    EARTH_RADIUS, MAX_BURNS, MAX_SHOOTING_ITERATIONS, PlanConfig, ShootingOptions, Strategy,
-    TargetTolerance,
+    BurnLocations, EARTH_RADIUS, MAX_BURNS, MAX_SHOOTING_ITERATIONS, PlanConfig, ShootingOptions,
+    Strategy, TargetTolerance,
 };
 pub use dynamics::{Dynamics, TwoBody};
+pub use primer::PrimerCheck;
 pub use report::{Burn, ElementErrors, HistorySample, MAX_HISTORY_SAMPLES, Plan, RevolutionReport};
 use two_body::{Waypoint, fly, require_perigee};
 
 use crate::math::wrap_pi;
-use crate::plan::control::{burn_longitudes, control_matrix};
 use crate::plan::target::TargetElements;
 use crate::{CartesianState, Error, Result};
+use placement::orbit_placement;
 use shooting::shoot;
 
 /// Plans and executes `config.revolutions` correction orbits from `initial` towards `target`.
@@ -173,42 +176,52 @@ fn correction_orbit(
     let predicting = config.strategy == Strategy::Shooting && !dynamics.executes_as_planned();
     let from = if predicting { &estimate } else { &*here };
     let start = unwrapped_elements(&estimate, mu)?;
-    let b = control_matrix(&start, config.burn_spacing, mu)?;
-    let longitudes = burn_longitudes(start.lambda, config.burn_spacing)?;
-    let negligible = config.tolerance.rows();
     let commanded = target.error_from(&start);
-    let shot = shoot(&b, &longitudes, commanded, &negligible, config, target.a(), |dv| {
+    let mut placed = orbit_placement(config, &start, &commanded)?;
+    let fly_orbit = |from: &Waypoint,
+                     longitudes: &[f64],
+                     dv: &[[f64; 3]],
+                     as_commanded: bool,
+                     leg: &mut Vec<Burn>|
+     -> Result<(Waypoint, nalgebra::Vector5<f64>)> {
         leg.clear();
         let end = fly(
             from,
             revolution,
-            &longitudes,
+            longitudes,
             dv,
             dynamics,
             mu,
             config.min_radius,
             leg,
-            predicting,
+            as_commanded,
         )?;
         Ok((end, target.error_from(&end.state.to_nonsingular(mu)?)))
-    })?;
+    };
+    let shot = shoot(
+        &mut *placed,
+        commanded,
+        config,
+        target.a(),
+        |longitudes, dv| fly_orbit(from, longitudes, dv, predicting, leg),
+    )?;
     let (end, residual) = if predicting {
-        leg.clear();
-        let end = fly(
-            here,
-            revolution,
-            &longitudes,
-            &shot.solution.dv,
-            dynamics,
-            mu,
-            config.min_radius,
-            leg,
-            false,
-        )?;
-        (end, target.error_from(&end.state.to_nonsingular(mu)?))
+        fly_orbit(here, placed.longitudes(), &shot.solution.dv, false, leg)?
     } else {
         (shot.end, shot.residual)
     };
+    // The nonlinear optimality of a free placement, on the exact trajectory.
+    let primer =
+        if config.burn_locations == BurnLocations::Free && config.strategy == Strategy::Shooting {
+            Some(PrimerCheck::of_orbit(
+                here,
+                placed.longitudes(),
+                &shot.solution.dv,
+                config,
+            )?)
+        } else {
+            None
+        };
     let report = RevolutionReport {
         revolution,
         t_start: here.t,
@@ -216,6 +229,8 @@ fn correction_orbit(
         solution: shot.solution,
         shooting_iterations: shot.iterations,
         residual: residual.into(),
+        burn_locations: config.burn_locations,
+        primer,
     };
     *here = end;
     Ok(report)

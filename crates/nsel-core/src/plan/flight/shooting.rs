@@ -4,13 +4,11 @@
 //! is generic over the rows of B: the five elements of one correction orbit, or the six of a
 //! horizon with its phase row.
 
-use alloc::vec::Vec;
-
-use nalgebra::{DMatrix, SVector};
+use nalgebra::SVector;
 
 use crate::plan::flight::config::{PlanConfig, Strategy};
+use crate::plan::flight::placement::Placement;
 use crate::plan::flight::two_body::Waypoint;
-use crate::plan::limits::LimitedProblem;
 use crate::plan::problem::ImpulseSolution;
 use crate::{Error, Result, ShootingStop};
 
@@ -22,12 +20,6 @@ const ROUND_OFF_ELEMENTS: f64 = 1e-13;
 /// The shooting error (in units of its tolerances) within which a stalled iteration continues
 /// along its active burns instead of re-solving.
 const CONTINUE_WITHIN: f64 = 1e6;
-/// Burns above this fraction of an orbit's cost are its active burns for the continued shooting.
-const ACTIVE_BURN: f64 = 1e-6;
-
-fn norm3(x: &[f64; 3]) -> f64 {
-    crate::math::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2])
-}
 
 /// The accepted iterate of a leg.
 pub(crate) struct Shot<const M: usize> {
@@ -43,32 +35,27 @@ pub(crate) struct Shot<const M: usize> {
     pub end: Waypoint,
 }
 
-/// Solves `min sum ||dv_j|| s.t. B dv = commanded` under `config.limits` for burns at
-/// `longitudes` (rows the burns cannot move dropped within `negligible`) and flies it with `fly`, which returns where the leg
-/// ends and its residual; with [`Strategy::Shooting`], iterates until row 0 is within
-/// `tol_a` and the others within `tol_elements`. `target_a` (m) scales the round-off test.
+/// Solves `min sum ||dv_j|| s.t. B dv = commanded` with `placed` (the leg's burns, under the
+/// plan's limits) and flies it with `fly` (given the burns' longitudes and dv), which returns
+/// where the leg ends and its residual; with [`Strategy::Shooting`], iterates until row 0 is
+/// within `tol_a` and the others within `tol_elements`. `target_a` (m) scales the round-off test.
 ///
 /// # Errors
 /// The errors of the solver and of `fly`; [`Error::ShootingNotConverged`] at the iteration cap.
-#[allow(clippy::too_many_arguments)]
 pub(crate) fn shoot<const M: usize>(
-    b: &DMatrix<f64>,
-    longitudes: &[f64],
+    placed: &mut dyn Placement<M>,
     mut commanded: SVector<f64, M>,
-    negligible: &SVector<f64, M>,
     config: &PlanConfig,
     target_a: f64,
-    mut fly: impl FnMut(&[[f64; 3]]) -> Result<(Waypoint, SVector<f64, M>)>,
+    mut fly: impl FnMut(&[f64], &[[f64; 3]]) -> Result<(Waypoint, SVector<f64, M>)>,
 ) -> Result<Shot<M>> {
-    let open = config.limits.open_slots(longitudes);
-    let problem = &mut LimitedProblem::new(b, &commanded, negligible, &config.limits, Some(&open))?;
     let mut iterations = 0;
     let mut best_error = f64::INFINITY;
     let mut continuing = false;
-    let mut solution = problem.solve(&config.solver, None)?;
+    let mut solution = placed.solve(&commanded, None)?;
     loop {
         iterations += 1;
-        let (end, residual) = fly(&solution.dv)?;
+        let (end, residual) = fly(placed.longitudes(), &solution.dv)?;
         let shooting = &config.shooting;
         let others = residual.rows(1, M - 1).amax();
         let converged = residual[0].abs() < shooting.tol_a && others < shooting.tol_elements;
@@ -111,23 +98,10 @@ pub(crate) fn shoot<const M: usize>(
         continuing |= error > 0.5 * best_error && error <= CONTINUE_WITHIN;
         best_error = best_error.min(error);
         commanded += residual;
-        problem.update_de(&commanded, negligible)?;
         solution = if continuing {
-            let active: Vec<bool> = solution
-                .dv
-                .iter()
-                .map(|d| norm3(d) > ACTIVE_BURN * solution.cost)
-                .collect();
-            let dv = problem.shift_along(&solution.dv, &residual, &active)?;
-            // A move that would break a limit (a burn at its cap) is not taken: re-solve.
-            if problem.admits(&dv) {
-                problem.certify(&dv, &solution.dual, solution.status, solution.iterations)?
-            } else {
-                problem.solve(&config.solver, Some(&solution.dual))?
-            }
+            placed.shift(&commanded, &residual, &solution)?
         } else {
-            // Each iteration re-solves the same B with a nearby de: warm-start from its dual.
-            problem.solve(&config.solver, Some(&solution.dual))?
+            placed.solve(&commanded, Some(&solution))?
         };
     }
 }
