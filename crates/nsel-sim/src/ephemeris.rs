@@ -8,10 +8,15 @@
 //! The longer lunar series of Meeus (1998), Chapter 47, is [`MoonMeeus`]: within 7 arcsec and
 //! 8 km of DE421, 25 times closer than the Montenbruck & Gill Moon (3 arcmin, 340 km). It is the
 //! Moon of [`crate::forces::ThirdBody::moon`].
+//!
+//! [`Interpolated`] evaluates any of them on cached one-day Chebyshev pieces (the default of the
+//! force models; 0.1 um from the series, `tests/interpolation.rs`).
 
+mod interpolated;
 mod meeus;
 mod meeus_table;
 
+pub use interpolated::Interpolated;
 pub use meeus::MoonMeeus;
 
 use nalgebra::Vector3;

@@ -32,6 +32,7 @@ pub mod error;
 pub mod events;
 pub mod forces;
 pub mod integrator;
+pub mod interpolation;
 pub mod propagator;
 pub(crate) mod series;
 pub mod time;

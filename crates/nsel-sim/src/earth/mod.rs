@@ -8,13 +8,19 @@
 //! * `GAST = GMST06 + equation of the equinoxes` (IERS 2010 Eqs 5.15, 5.32, 5.33), with UT1 from TT
 //!   through the two offsets of [`EarthOrientation`].
 //!
+//! [`InterpolatedOrientation`] evaluates the slowly varying part (precession and nutation) on
+//! cached one-day Chebyshev pieces and the Earth rotation angle exactly; the geopotential uses it.
+//!
 //! Neglected: polar motion (x_p, y_p, up to about 0.5 arcsec, IERS 2010 Eq 5.3). It tilts the
 //! Earth-fixed axes by less than 2.5e-6 rad, which moves the sub-satellite point by less than 1e-4
 //! deg. Its effect on the orbit through the geopotential is measured in `tests/polar_motion.rs`:
 //! 2 mm after 14 days at GEO for a pole offset of (0.2", 0.4"). Also neglected: the TIO locator
 //! s' (under 0.1 mas per century) and the IAU 2000A terms beyond 2000B (1 mas, 0.2 m at GEO).
 
+mod interpolated;
 mod nutation_table;
+
+pub use interpolated::InterpolatedOrientation;
 
 pub mod nutation;
 pub mod precession;
@@ -107,6 +113,20 @@ impl EarthOrientation {
         let gast = sidereal::gmst06(self.ut1_days(t_tt_j2000_s), t)
             + sidereal::equation_of_equinoxes(dpsi, eps_a, omega);
         (npb * precession::frame_bias().transpose(), gast)
+    }
+
+    /// The Earth rotation angle (rad, IERS 2010 Eq 5.15) at `t_tt_j2000_s` (s of TT since J2000).
+    pub fn earth_rotation_angle(&self, t_tt_j2000_s: f64) -> f64 {
+        sidereal::earth_rotation_angle(self.ut1_days(t_tt_j2000_s))
+    }
+
+    /// The rotation from EME2000 to the Celestial Intermediate Reference System,
+    /// `R3(GAST - ERA) N P B^T` (IERS 2010 Eq 5.31 with `GAST - ERA` = minus the equation of the
+    /// origins), so that [`EarthOrientation::eme2000_to_earth_fixed`] is `R3(ERA)` times it. It holds
+    /// precession and nutation only, and varies over days, not hours.
+    pub fn eme2000_to_cirs(&self, t_tt_j2000_s: f64) -> Matrix3<f64> {
+        let (npb, gast) = self.precession_nutation(t_tt_j2000_s);
+        rotations::r3(gast - self.earth_rotation_angle(t_tt_j2000_s)) * npb
     }
 
     /// The rotation from EME2000 to the Earth-fixed frame (pseudo-ITRF: polar motion neglected),

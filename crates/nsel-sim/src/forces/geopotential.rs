@@ -4,7 +4,8 @@ use nalgebra::{Matrix3, Vector3};
 
 use super::ForceModel;
 use super::gravity_field::{GravityField, MAX_DEGREE};
-use crate::earth::EarthOrientation;
+use crate::earth::{EarthOrientation, InterpolatedOrientation};
+use crate::interpolation::Evaluation;
 use crate::{Error, Result};
 
 /// Size of the V/W tables: degree up to `MAX_DEGREE + 1`.
@@ -15,7 +16,9 @@ type Table = [[f64; SIZE]; SIZE];
 /// Spherical-harmonic gravity to degree `n` and order `m`, without the central term (n = 0) and
 /// without degree 1 (zero for a geocentric frame).
 ///
-/// Evaluated in the Earth-fixed frame of an [`EarthOrientation`] and rotated back to EME2000.
+/// Evaluated in the Earth-fixed frame of an [`EarthOrientation`] and rotated back to EME2000; the
+/// precession-nutation part of the rotation is interpolated ([`InterpolatedOrientation`]) unless
+/// [`Geopotential::with_evaluation`] asks for [`Evaluation::Exact`].
 /// The recursion is that of Cunningham (1970) as given in Montenbruck & Gill 2000, Eqs 3.29-3.31
 /// (V and W), with the acceleration of Eq 3.33 and the potential of Eq 3.28; the normalised
 /// coefficients are converted to conventional ones in the constructor (Eq 3.14). At degree <= 12
@@ -30,7 +33,7 @@ pub struct Geopotential {
     /// Un-normalised C_nm, S_nm; the central and degree-1 terms are zero.
     c: [[f64; MAX_DEGREE + 1]; MAX_DEGREE + 1],
     s: [[f64; MAX_DEGREE + 1]; MAX_DEGREE + 1],
-    orientation: EarthOrientation,
+    frame: InterpolatedOrientation,
 }
 
 /// The normalisation factor N_nm = sqrt((2 - delta_0m)(2n + 1)(n - m)!/(n + m)!) with
@@ -76,8 +79,15 @@ impl Geopotential {
             radius: field.radius,
             c,
             s,
-            orientation,
+            frame: InterpolatedOrientation::new(orientation, Evaluation::Interpolated),
         })
+    }
+
+    /// The same model with its Earth orientation evaluated as `evaluation` says.
+    #[must_use]
+    pub fn with_evaluation(mut self, evaluation: Evaluation) -> Self {
+        self.frame = InterpolatedOrientation::new(*self.frame.orientation(), evaluation);
+        self
     }
 
     /// The V_nm, W_nm of Montenbruck & Gill Eqs 3.29-3.31 for the Earth-fixed position `r` (m),
@@ -157,7 +167,7 @@ impl Geopotential {
 
     /// The EME2000 -> Earth-fixed rotation this model uses at `t_tt_j2000_s`.
     pub fn rotation(&self, t_tt_j2000_s: f64) -> Matrix3<f64> {
-        self.orientation.eme2000_to_earth_fixed(t_tt_j2000_s)
+        self.frame.eme2000_to_earth_fixed(t_tt_j2000_s)
     }
 }
 

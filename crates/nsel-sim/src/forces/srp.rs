@@ -6,7 +6,8 @@ use nalgebra::Vector3;
 
 use super::ForceModel;
 use crate::constants::{AU, R_EARTH_SHADOW, R_SUN, SOLAR_PRESSURE_1AU};
-use crate::ephemeris::{Ephemeris, SunLowPrecision};
+use crate::ephemeris::{Ephemeris, Interpolated, SunLowPrecision};
+use crate::interpolation::Evaluation;
 use crate::{Error, Result};
 
 /// The apparent radius of the Sun `a`, of the Earth `b` and their apparent separation `c` (rad),
@@ -67,12 +68,14 @@ impl core::fmt::Debug for SolarRadiationPressure {
 
 impl SolarRadiationPressure {
     /// A cannonball of mass `mass_kg`, cross-section `area_m2` and radiation-pressure coefficient
-    /// `cr` (1 = absorbing, 2 = mirror), lit by the Montenbruck & Gill low-precision Sun.
+    /// `cr` (1 = absorbing, 2 = mirror), lit by the Montenbruck & Gill low-precision Sun
+    /// (interpolated, [`crate::interpolation`]).
     ///
     /// # Errors
     /// [`Error::InvalidParameter`] for a non-positive mass, a negative area or `cr` outside [0, 2.5].
     pub fn new(mass_kg: f64, area_m2: f64, cr: f64) -> Result<Self> {
-        Self::with_ephemeris(mass_kg, area_m2, cr, Box::new(SunLowPrecision))
+        let sun = Interpolated::new(SunLowPrecision, Evaluation::Interpolated);
+        Self::with_ephemeris(mass_kg, area_m2, cr, Box::new(sun))
     }
 
     /// As [`SolarRadiationPressure::new`], with another Sun ephemeris.

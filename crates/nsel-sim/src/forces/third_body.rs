@@ -4,7 +4,8 @@ use nalgebra::Vector3;
 
 use super::ForceModel;
 use crate::constants::{MU_MOON, MU_SUN};
-use crate::ephemeris::{Ephemeris, MoonMeeus, SunLowPrecision};
+use crate::ephemeris::{Ephemeris, Interpolated, MoonMeeus, SunLowPrecision};
+use crate::interpolation::Evaluation;
 
 /// The tidal acceleration of a body of parameter `mu` (m^3/s^2) at geocentric position `s` (m) on a
 /// satellite at `r` (m): `mu ((s - r)/|s - r|^3 - s/|s|^3)` (Montenbruck & Gill 2000, Eq 3.37),
@@ -40,14 +41,27 @@ impl ThirdBody {
         Self { mu, ephemeris }
     }
 
-    /// The Sun: DE440 GM with the Montenbruck & Gill low-precision series.
+    /// The Sun: DE440 GM with the Montenbruck & Gill low-precision series, interpolated.
     pub fn sun() -> Self {
-        Self::new(MU_SUN, Box::new(SunLowPrecision))
+        Self::sun_with(Evaluation::Interpolated)
     }
 
-    /// The Moon: DE440 GM with the series of Meeus, Chapter 47.
+    /// The Moon: DE440 GM with the series of Meeus, Chapter 47, interpolated.
     pub fn moon() -> Self {
-        Self::new(MU_MOON, Box::new(MoonMeeus))
+        Self::moon_with(Evaluation::Interpolated)
+    }
+
+    /// [`ThirdBody::sun`] with its series evaluated as `evaluation` says.
+    pub fn sun_with(evaluation: Evaluation) -> Self {
+        Self::new(
+            MU_SUN,
+            Box::new(Interpolated::new(SunLowPrecision, evaluation)),
+        )
+    }
+
+    /// [`ThirdBody::moon`] with its series evaluated as `evaluation` says.
+    pub fn moon_with(evaluation: Evaluation) -> Self {
+        Self::new(MU_MOON, Box::new(Interpolated::new(MoonMeeus, evaluation)))
     }
 }
 

@@ -8,9 +8,11 @@ use nsel_core::CartesianState;
 
 use crate::constants::MU_EARTH;
 use crate::earth::{EarthOrientation, SubSatellitePoint};
+use crate::ephemeris::{Interpolated, SunLowPrecision};
 use crate::events::find_crossing;
 use crate::forces::{ForceModel, Geopotential, GravityField, SolarRadiationPressure, ThirdBody};
 use crate::integrator::{DenseStep, Ode, Settings};
+use crate::interpolation::Evaluation;
 use crate::{Error, Result};
 
 mod driver;
@@ -133,8 +135,9 @@ impl Perturbed {
         })
     }
 
-    /// The GEO model of a [`ForceSelection`]: EIGEN-6S gravity, the Sun and the Moon of
-    /// Montenbruck & Gill, cannonball pressure, with GM = [`MU_EARTH`] and default settings.
+    /// The GEO model of a [`ForceSelection`]: EIGEN-6S gravity, the Sun of Montenbruck & Gill and
+    /// the Moon of Meeus, cannonball pressure, with GM = [`MU_EARTH`] and default settings. The
+    /// Sun, the Moon and precession-nutation are interpolated ([`crate::interpolation`]).
     ///
     /// # Errors
     /// A degree beyond the embedded field or invalid spacecraft data.
@@ -142,22 +145,39 @@ impl Perturbed {
         selection: &ForceSelection,
         orientation: EarthOrientation,
     ) -> Result<Self> {
+        Self::from_selection_with(selection, orientation, Evaluation::Interpolated)
+    }
+
+    /// [`Perturbed::from_selection`] with the slowly varying terms evaluated as `evaluation`
+    /// says ([`Evaluation::Exact`]: the series at every force call, the reference).
+    ///
+    /// # Errors
+    /// As [`Perturbed::from_selection`].
+    pub fn from_selection_with(
+        selection: &ForceSelection,
+        orientation: EarthOrientation,
+        evaluation: Evaluation,
+    ) -> Result<Self> {
         let mut p = Self::new(MU_EARTH, Settings::default(), orientation)?;
         if let Some((n, m)) = selection.gravity {
             let field = GravityField::eigen_6s()?;
-            p = p.with_force(Geopotential::new(&field, n, m, orientation)?);
+            p = p.with_force(
+                Geopotential::new(&field, n, m, orientation)?.with_evaluation(evaluation),
+            );
         }
         if selection.sun {
-            p = p.with_force(ThirdBody::sun());
+            p = p.with_force(ThirdBody::sun_with(evaluation));
         }
         if selection.moon {
-            p = p.with_force(ThirdBody::moon());
+            p = p.with_force(ThirdBody::moon_with(evaluation));
         }
         if let Some(sc) = selection.srp {
-            p = p.with_force(SolarRadiationPressure::new(
+            let sun = Interpolated::new(SunLowPrecision, evaluation);
+            p = p.with_force(SolarRadiationPressure::with_ephemeris(
                 sc.mass_kg,
                 sc.srp_area_m2,
                 sc.cr,
+                Box::new(sun),
             )?);
         }
         Ok(p)

@@ -1,0 +1,45 @@
+//! The EME2000 -> Earth-fixed rotation with precession-nutation on cached Chebyshev pieces.
+
+use nalgebra::Matrix3;
+
+use super::{EarthOrientation, rotations};
+use crate::interpolation::{Evaluation, Interpolant};
+
+/// [`EarthOrientation::eme2000_to_earth_fixed`] as `R3(ERA) M(t)`, with the Earth rotation angle
+/// exact (it is cheap and turns once a day) and the nine entries of the EME2000 -> CIRS matrix
+/// `M` ([`EarthOrientation::eme2000_to_cirs`]) evaluated as the [`Evaluation`] says: on one-day
+/// Chebyshev pieces (see [`crate::interpolation`]), or, when exact, the rotation of
+/// [`EarthOrientation::eme2000_to_earth_fixed`] itself.
+#[derive(Debug, Clone)]
+pub struct InterpolatedOrientation {
+    orientation: EarthOrientation,
+    interpolant: Interpolant<9>,
+}
+
+impl InterpolatedOrientation {
+    /// `orientation` evaluated as `evaluation` says.
+    pub fn new(orientation: EarthOrientation, evaluation: Evaluation) -> Self {
+        Self {
+            orientation,
+            interpolant: Interpolant::new(evaluation),
+        }
+    }
+
+    /// The settings it evaluates.
+    pub fn orientation(&self) -> &EarthOrientation {
+        &self.orientation
+    }
+
+    /// The rotation from EME2000 to the Earth-fixed frame at `t_tt_j2000_s` (s of TT since J2000).
+    pub fn eme2000_to_earth_fixed(&self, t_tt_j2000_s: f64) -> Matrix3<f64> {
+        if self.interpolant.evaluation() == Evaluation::Exact {
+            return self.orientation.eme2000_to_earth_fixed(t_tt_j2000_s);
+        }
+        let m = self.interpolant.eval(t_tt_j2000_s, |t| {
+            let m = self.orientation.eme2000_to_cirs(t);
+            core::array::from_fn(|i| m[i])
+        });
+        rotations::r3(self.orientation.earth_rotation_angle(t_tt_j2000_s))
+            * Matrix3::from_column_slice(&m)
+    }
+}
