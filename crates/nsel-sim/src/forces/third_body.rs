@@ -16,7 +16,8 @@ use crate::interpolation::Evaluation;
 pub fn third_body_acceleration(mu: f64, s: &Vector3<f64>, r: &Vector3<f64>) -> Vector3<f64> {
     let d = r - s;
     let q = r.dot(&(r - 2.0 * s)) / s.norm_squared();
-    let f = q * (3.0 + q * (3.0 + q)) / (1.0 + (1.0 + q).powf(1.5));
+    let one_q = 1.0 + q;
+    let f = q * (3.0 + q * (3.0 + q)) / (1.0 + one_q * one_q.sqrt());
     let d3 = d.norm_squared() * d.norm();
     -mu / d3 * (r + f * s)
 }

@@ -15,7 +15,7 @@
 //! [`RwLock`], so the models stay `Send + Sync`; every piece depends only on its index, so the
 //! results do not depend on the order in which threads fill it.
 
-use std::collections::HashMap;
+use std::collections::BTreeMap;
 use std::sync::{PoisonError, RwLock};
 
 /// Length of a piece, s (one day).
@@ -41,7 +41,7 @@ type Piece<const C: usize> = [[f64; NODES]; C];
 /// pieces, as its [`Evaluation`] says. The function itself is handed to [`Interpolant::eval`].
 pub struct Interpolant<const C: usize> {
     evaluation: Evaluation,
-    pieces: RwLock<HashMap<i64, Box<Piece<C>>>>,
+    pieces: RwLock<BTreeMap<i64, Box<Piece<C>>>>,
 }
 
 impl<const C: usize> core::fmt::Debug for Interpolant<C> {
@@ -64,7 +64,7 @@ impl<const C: usize> Interpolant<C> {
     pub fn new(evaluation: Evaluation) -> Self {
         Self {
             evaluation,
-            pieces: RwLock::new(HashMap::new()),
+            pieces: RwLock::new(BTreeMap::new()),
         }
     }
 
