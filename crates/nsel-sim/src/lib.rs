@@ -20,6 +20,9 @@
 //! * [`forces`]: the [`forces::ForceModel`] trait; geopotential, third bodies, solar pressure (its
 //!   shadow edges are switching functions that the propagator steps onto exactly).
 //! * [`integrator`]: DOP853 with dense output, generic over the ODE.
+//! * [`interpolation`]: the slowly varying terms (Sun, Moon, precession-nutation) on cached
+//!   one-day Chebyshev pieces, the default of the force models; [`interpolation::Evaluation::Exact`]
+//!   keeps the series at every call as the reference.
 //! * [`events`]: root finding on the dense output.
 //! * [`propagator`]: the [`propagator::Perturbed`] propagator (central attraction added last).
 #![forbid(unsafe_code)]
