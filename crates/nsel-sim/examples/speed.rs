@@ -1,31 +1,21 @@
 //! Speed: the 14-day GEO case of issue 12 (19.2 E from 2027-01-01 UTC, full model: EIGEN-6S 8x8,
 //! Sun, Moon, cannonball SRP with 3000 kg, 30 m^2, Cr 1.3), sampled every 10 minutes.
 //!
-//! `cargo run -p nsel-sim --release --example speed`
+//! `cargo run -p nsel-sim --release --example speed [RUNS]`
 
 use std::time::Instant;
 
-use nsel_sim::constants::MU_EARTH;
-use nsel_sim::earth::{EARTH_ROTATION_RATE, EarthOrientation};
-use nsel_sim::propagator::{ForceSelection, Perturbed, Spacecraft};
+use nsel_sim::earth::EarthOrientation;
+use nsel_sim::propagator::Perturbed;
 
-const T0: f64 = 852_033_669.184;
+#[path = "common/reference_case.rs"]
+mod reference_case;
+use reference_case::T0;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let eo = EarthOrientation::default();
-    let sel = ForceSelection {
-        gravity: Some((8, 8)),
-        sun: true,
-        moon: true,
-        srp: Some(Spacecraft {
-            mass_kg: 3000.0,
-            srp_area_m2: 30.0,
-            cr: 1.3,
-        }),
-    };
-    let p = Perturbed::from_selection(&sel, eo)?;
-    let radius = (MU_EARTH / EARTH_ROTATION_RATE.powi(2)).cbrt();
-    let s0 = eo.earth_fixed_equatorial_state(T0, 19.2_f64.to_radians(), radius);
+    let p = Perturbed::from_selection(&reference_case::selection(), eo)?;
+    let s0 = reference_case::initial_state(&eo);
     // Runs: the first argument (default 10).
     let runs = std::env::args()
         .nth(1)

@@ -4,14 +4,15 @@
 //! the model agrees with Orekit; the bar here is 1 mm over 30 days.
 
 use nalgebra::Vector3;
-use nsel_sim::constants::MU_EARTH;
-use nsel_sim::earth::{EARTH_ROTATION_RATE, EarthOrientation, InterpolatedOrientation};
+use nsel_sim::earth::{EarthOrientation, InterpolatedOrientation};
 use nsel_sim::ephemeris::{Ephemeris, Interpolated, MoonMeeus, SunLowPrecision};
 use nsel_sim::interpolation::{Evaluation, PIECE_S};
-use nsel_sim::propagator::{ForceSelection, Perturbed, Spacecraft};
+use nsel_sim::propagator::Perturbed;
 
-/// 2027-01-01T00:00:00 UTC in s of TT since J2000.
-const T0: f64 = 852_033_669.184;
+#[path = "../examples/common/reference_case.rs"]
+mod reference_case;
+use reference_case::T0;
+
 const DAYS: f64 = 30.0;
 
 /// 30 days of times: an irregular sweep plus both sides of every piece boundary.
@@ -109,18 +110,8 @@ fn interpolated_earth_orientation_matches_the_series() {
 #[test]
 fn thirty_day_geo_propagation_is_unchanged_to_a_millimetre() {
     let eo = EarthOrientation::default();
-    let sel = ForceSelection {
-        gravity: Some((8, 8)),
-        sun: true,
-        moon: true,
-        srp: Some(Spacecraft {
-            mass_kg: 3000.0,
-            srp_area_m2: 30.0,
-            cr: 1.3,
-        }),
-    };
-    let radius = (MU_EARTH / EARTH_ROTATION_RATE.powi(2)).cbrt();
-    let s0 = eo.earth_fixed_equatorial_state(T0, 19.2_f64.to_radians(), radius);
+    let sel = reference_case::selection();
+    let s0 = reference_case::initial_state(&eo);
     let run = |evaluation| {
         Perturbed::from_selection_with(&sel, eo, evaluation)
             .unwrap()

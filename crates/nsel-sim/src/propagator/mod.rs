@@ -61,6 +61,19 @@ pub struct ForceSelection {
     pub srp: Option<Spacecraft>,
 }
 
+impl ForceSelection {
+    /// Every force: the geopotential to `gravity` = (degree, order), the Sun, the Moon, and solar
+    /// pressure on `spacecraft`.
+    pub fn full(gravity: (usize, usize), spacecraft: Spacecraft) -> Self {
+        Self {
+            gravity: Some(gravity),
+            sun: true,
+            moon: true,
+            srp: Some(spacecraft),
+        }
+    }
+}
+
 /// The perturbed dynamics: `a = sum of force models - mu r/|r|^3`, the central term added last.
 struct Dynamics<'a> {
     forces: &'a [Box<dyn ForceModel>],
