@@ -25,6 +25,7 @@
 //!   keeps the series at every call as the reference.
 //! * [`events`]: root finding on the dense output.
 //! * [`propagator`]: the [`propagator::Perturbed`] propagator (central attraction added last).
+//! * [`stationkeeping`]: a campaign of station-keeping cycles in a longitude/latitude box.
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
@@ -38,6 +39,7 @@ pub mod integrator;
 pub mod interpolation;
 pub mod propagator;
 pub(crate) mod series;
+pub mod stationkeeping;
 pub mod time;
 
 pub use error::{Error, Result};
