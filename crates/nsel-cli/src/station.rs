@@ -13,7 +13,7 @@ use crate::{Failure, Format, creation_date, emit};
 
 #[derive(clap::Args, Debug)]
 pub struct StationArgs {
-    /// Scenario file with a [station] table (TOML, or JSON with a .json extension); see
+    /// Scenario file with a `[station]` table (TOML, or JSON with a .json extension); see
     /// docs/station-keeping.md.
     scenario: PathBuf,
     /// Output format: table, json, csv (one row per maneuver) or opm (every maneuver).

@@ -64,7 +64,8 @@ impl FromStr for Strategy {
     }
 }
 
-/// Where each correction orbit may place its burns: the seam of [`super::placement`].
+/// Where each correction orbit may place its burns: on the grid of Eq (95) or free
+/// ([`crate::plan::free`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum BurnLocations {

@@ -169,7 +169,7 @@ pub struct FreeSolution {
 /// * `mu`: m^3/s^2; `options`: the exchange; `solver`: the back end of each SOCP.
 ///
 /// # Errors
-/// As [`crate::plan::solve`] and [`ImpulseProblem::with_tolerance`]; [`Error::Solver`] with
+/// As [`crate::plan::solve()`] and [`ImpulseProblem::with_tolerance`]; [`Error::Solver`] with
 /// [`SolverStatus::MaxIterations`] if the exchange does not settle within its rounds;
 /// [`Error::OutOfDomain`] for a non-positive or non-finite `tol`.
 pub fn solve_free(
