@@ -16,6 +16,7 @@ mod linear;
 mod messages;
 mod planning;
 mod propagation;
+mod station;
 
 use pyo3::prelude::*;
 
@@ -48,5 +49,7 @@ fn nsel_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<propagation::PyDynamics>()?;
     m.add_class::<propagation::PySpacecraft>()?;
     m.add_class::<propagation::PyTrajectory>()?;
+    m.add_function(wrap_pyfunction!(station::station_keep, m)?)?;
+    m.add_class::<station::PyStationKeepingReport>()?;
     Ok(())
 }

@@ -51,7 +51,7 @@ pub(crate) fn count(value: &Bound<'_, PyAny>, name: &str, min: i64) -> PyResult<
 }
 
 /// A message's CREATION_DATE: the caller's, or now.
-fn created(text: Option<&str>) -> PyResult<Epoch> {
+pub(crate) fn created(text: Option<&str>) -> PyResult<Epoch> {
     match text {
         Some(t) => Epoch::parse(t).map_err(|e| invalid_input(format!("creation_date: {e}"))),
         None => creation_date_now().map_err(message_error),

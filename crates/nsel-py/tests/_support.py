@@ -131,3 +131,13 @@ def assert_close(a: Any, b: Any, rel: float = 1e-12, abs_tol: float = 1e-12, whe
         assert math.isclose(a, b, rel_tol=rel, abs_tol=abs_tol), f"{where}: {a!r} vs {b!r}"
     else:
         assert a == b, f"{where}: {a!r} vs {b!r}"
+
+
+#: A short station-keeping campaign (tests/station-short.toml): two 2-day cycles, seconds.
+SHORT_STATION = Path(__file__).with_name("station-short.toml").read_text()
+
+
+@functools.cache
+def short_station() -> nsel.StationKeepingReport:
+    """The campaign of SHORT_STATION, run once."""
+    return nsel.station_keep(SHORT_STATION)

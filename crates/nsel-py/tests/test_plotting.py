@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 import nsel
+from _support import short_station
 
 
 class _Recorder:
@@ -102,3 +103,50 @@ def test_plot_with_matplotlib() -> None:
     assert len(burns.axes) == 3 and len(errors.axes) == 5
     plt.close(burns)
     plt.close(errors)
+
+
+def test_station_plot_draws_the_cli_figures(fake_pyplot: list[tuple[_Recorder, list[list[_Recorder]]]]) -> None:
+    report = short_station()
+    figures = report.plot()
+    assert len(fake_pyplot) == 4
+    assert figures == tuple(fig for fig, _ in fake_pyplot)
+    titles = [fig.called("suptitle")[0][0][0] for fig, _ in fake_pyplot]
+    assert titles == [
+        "short: longitude offset and box",
+        "short: latitude and box",
+        "short: inclination and eccentricity vectors",
+        "short: dv per maneuver",
+    ]
+    days = report.time / 86400.0
+    (_, [[lon]]), (_, [[lat]]), (_, vectors), (_, burns) = fake_pyplot
+    for ax, y, half_width in ((lon, report.longitude_offset_deg, 0.05), (lat, report.latitude_deg, 0.05)):
+        ((x, yy), _), = ax.called("plot")
+        assert np.array_equal(x, days) and np.array_equal(yy, y)
+        # The box lines at +- the half-width.
+        assert [a[0] for a, _ in ax.called("axhline")] == pytest.approx([-half_width, half_width])
+    expected = [
+        np.degrees(report.i_vector[:, 0]),
+        np.degrees(report.i_vector[:, 1]),
+        report.e_vector[:, 0],
+        report.e_vector[:, 1],
+    ]
+    assert len(vectors) == 4
+    for row, y in zip(vectors, expected):
+        ((x, yy), _), = row[0].called("plot")
+        assert np.array_equal(x, days) and np.array_equal(yy, y)
+    dv = report.maneuver_dv_rtn
+    for row, y in zip(burns, (np.hypot(dv[:, 0], dv[:, 1]), np.abs(dv[:, 2]))):
+        ((x, yy), _), = row[0].called("stem")
+        assert np.array_equal(x, report.maneuver_time / 86400.0) and np.array_equal(yy, y)
+    assert burns[-1][0].called("set_xlabel")[0][0] == ("time (days)",)
+
+
+def test_station_plot_with_matplotlib() -> None:
+    matplotlib = pytest.importorskip("matplotlib")
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt  # type: ignore[import-not-found, unused-ignore]
+
+    figures = short_station().plot()
+    assert [len(f.axes) for f in figures] == [1, 1, 4, 2]
+    for f in figures:
+        plt.close(f)

@@ -141,12 +141,26 @@ def drift() -> float:
     return float(t[-1] + rs[0, 0] + lon[0] + elements[0, 0] + traj.mean_longitude_drift_deg_day)
 
 
+def station() -> float:
+    scenario = Path(__file__).resolve().parent / "station-short.toml"
+    seen: list[int] = []
+    report: nsel.StationKeepingReport = nsel.station_keep(scenario, progress=lambda k, n, dv: seen.append(k))
+    t: F64 = report.time + report.longitude_offset_deg + report.latitude_deg
+    vectors: F64 = report.e_vector + report.i_vector
+    cycle: NDArray[np.int64] = report.maneuver_cycle
+    text: str = report.to_json() + report.to_opm(creation_date="2027-01-01T00:00:00 UTC")
+    mass: float | None = report.propellant_kg
+    assert seen == [1, 2] and text and cycle.size == report.maneuver_dv.size and mass is not None
+    return float(t[-1] + vectors[0, 0] + report.dv_total + report.time_outside_box_s)
+
+
 def main() -> None:
     assert conversions() > 0
     assert linear_maps() != 0
     assert planning()["strategy"] == "shooting"
     assert len(errors()) == 3
     assert drift() != 0
+    assert station() > 0
     version: str = nsel.__version__
     assert version
 

@@ -33,6 +33,7 @@ from nsel._nsel import (
     ShootingError,
     SolverError,
     Spacecraft,
+    StationKeepingReport,
     Trajectory,
     __version__,
     cartesian_from_classical,
@@ -50,6 +51,7 @@ from nsel._nsel import (
     propagate,
     read_opm,
     solve_impulses,
+    station_keep,
 )
 
 __all__ = [
@@ -68,6 +70,7 @@ __all__ = [
     "ShootingError",
     "SolverError",
     "Spacecraft",
+    "StationKeepingReport",
     "Trajectory",
     "__version__",
     "cartesian_from_classical",
@@ -85,4 +88,5 @@ __all__ = [
     "propagate",
     "read_opm",
     "solve_impulses",
+    "station_keep",
 ]

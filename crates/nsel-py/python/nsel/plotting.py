@@ -1,8 +1,14 @@
-"""The figures of ``Plan.plot()``, drawn with matplotlib (the optional ``plot`` extra).
+"""The figures of ``Plan.plot()`` and ``StationKeepingReport.plot()``, drawn with matplotlib (the
+optional ``plot`` extra).
 
-They are the command line's ``nsel plan --plot DIR`` figures (``burns.svg``, ``errors.svg``): the
-burn sequence per axis against true longitude since the start, as stems, and the classical element
-errors (achieved - target) against time.
+``Plan.plot()`` draws the command line's ``nsel plan --plot DIR`` figures (``burns.svg``,
+``errors.svg``): the burn sequence per axis against true longitude since the start, as stems, and
+the classical element errors (achieved - target) against time.
+
+``StationKeepingReport.plot()`` draws those of ``nsel station-keep --plot DIR`` (``longitude.svg``,
+``latitude.svg``, ``vectors.svg``, ``maneuvers.svg``): the longitude offset and the latitude
+against time with the box lines, the inclination and eccentricity vectors' components against
+time, and the dv of each maneuver, east-west and north-south, as stems.
 """
 
 from __future__ import annotations
@@ -12,9 +18,9 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 if TYPE_CHECKING:
-    from nsel._nsel import Plan
+    from nsel._nsel import Plan, StationKeepingReport
 
-__all__ = ["plot_plan"]
+__all__ = ["plot_plan", "plot_station_keeping"]
 
 #: The command line's panel colours.
 COLORS = ("#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e")
@@ -25,7 +31,7 @@ def _pyplot() -> Any:
         import matplotlib.pyplot as plt  # type: ignore[import-not-found, unused-ignore]
     except ImportError as exc:
         raise ImportError(
-            "Plan.plot() needs matplotlib, which is the optional 'plot' extra of nsel: "
+            "plot() needs matplotlib, which is the optional 'plot' extra of nsel: "
             "pip install 'nsel[plot]' (or pip install matplotlib)"
         ) from exc
     return plt
@@ -82,3 +88,71 @@ def plot_plan(plan: Plan) -> tuple[Any, Any]:
     axes[-1][0].set_xlabel("time (h)")
     errors.suptitle(f"{name}: classical element errors (achieved - target)")
     return burns, errors
+
+
+def _panels(plt: Any, title: str, x_label: str, panels: list[tuple[str, Any, Any, bool]]) -> Any:
+    """One figure of stacked panels sharing x: each ``(y label, x, y, stems)``."""
+    fig, axes = plt.subplots(len(panels), 1, sharex=True, figsize=(9.0, 2.4 * len(panels) + 1.0), squeeze=False)
+    for k, (label, x, y, stems) in enumerate(panels):
+        ax = axes[k][0]
+        color = COLORS[k % len(COLORS)]
+        if stems:
+            if x.size:
+                markers, lines, _ = ax.stem(x, y, basefmt="k-")
+                markers.set_color(color)
+                lines.set_color(color)
+        else:
+            ax.plot(x, y, color=color)
+        ax.set_ylabel(label)
+        ax.grid(True, alpha=0.3)
+    axes[-1][0].set_xlabel(x_label)
+    fig.suptitle(title)
+    return fig, axes
+
+
+def plot_station_keeping(report: StationKeepingReport) -> tuple[Any, Any, Any, Any]:
+    """Draws a station-keeping campaign.
+
+    Returns the four matplotlib figures ``(longitude, latitude, vectors, maneuvers)``: the
+    longitude offset and the latitude against time in days with the box lines (dashed, at the
+    box half-widths), the inclination vector's and the eccentricity vector's x and y components
+    against time, and the east-west and north-south dv of each maneuver as stems. Raises
+    ImportError, naming the ``plot`` extra, if matplotlib is not installed.
+    """
+    plt = _pyplot()
+    name = report.name if report.name is not None else "scenario"
+    days = report.time / 86400.0
+    x_label = "time (days)"
+    boxed = []
+    for title, label, y, half_width in (
+        ("longitude offset", "longitude - slot (deg)", report.longitude_offset_deg, report.longitude_box_deg),
+        ("latitude", "latitude (deg)", report.latitude_deg, report.latitude_box_deg),
+    ):
+        fig, axes = _panels(plt, f"{name}: {title} and box", x_label, [(label, days, y, False)])
+        for side in (-half_width, half_width):
+            axes[0][0].axhline(side, color="k", linestyle="--", linewidth=1.0)
+        boxed.append(fig)
+    i_vec, e_vec = report.i_vector, report.e_vector
+    vectors, _ = _panels(
+        plt,
+        f"{name}: inclination and eccentricity vectors",
+        x_label,
+        [
+            ("i_x (deg)", days, np.degrees(i_vec[:, 0]), False),
+            ("i_y (deg)", days, np.degrees(i_vec[:, 1]), False),
+            ("e_x", days, e_vec[:, 0], False),
+            ("e_y", days, e_vec[:, 1], False),
+        ],
+    )
+    dv = report.maneuver_dv_rtn
+    burn_days = report.maneuver_time / 86400.0
+    maneuvers, _ = _panels(
+        plt,
+        f"{name}: dv per maneuver",
+        x_label,
+        [
+            ("dv east-west (m/s)", burn_days, np.hypot(dv[:, 0], dv[:, 1]), True),
+            ("dv north-south (m/s)", burn_days, np.abs(dv[:, 2]), True),
+        ],
+    )
+    return boxed[0], boxed[1], vectors, maneuvers
