@@ -9,6 +9,10 @@ use nsel_core::plan::{ElementErrors, Plan};
 use nsel_scenario::Scenario;
 use nsel_scenario::propagate::{Trajectory, TrajectorySample};
 
+mod station;
+
+pub use station::write_station_figures;
+
 const WIDTH: f64 = 900.0;
 const PANEL_HEIGHT: f64 = 170.0;
 const LEFT: f64 = 100.0;
@@ -25,6 +29,8 @@ enum Mark {
     Stem,
     /// A polyline: a time history.
     Line,
+    /// A polyline with dashed box lines at +- the half-width, which the y range includes.
+    Boxed(f64),
 }
 
 struct Panel {
@@ -294,7 +300,18 @@ fn draw_panel(
     last: bool,
 ) {
     let w = WIDTH - LEFT - RIGHT;
-    let (y_lo, y_hi) = range(panel.points.iter().map(|p| p.1), panel.mark == Mark::Stem);
+    let guides: &[f64] = match panel.mark {
+        Mark::Boxed(h) => &[-h, h],
+        _ => &[],
+    };
+    let (y_lo, y_hi) = range(
+        panel
+            .points
+            .iter()
+            .map(|p| p.1)
+            .chain(guides.iter().copied()),
+        panel.mark == Mark::Stem,
+    );
     let px = |x: f64| LEFT + (x - x_lo) / (x_hi - x_lo) * w;
     let py = |y: f64| top + PANEL_HEIGHT - (y - y_lo) / (y_hi - y_lo) * PANEL_HEIGHT;
     let _ = writeln!(
@@ -352,7 +369,15 @@ fn draw_panel(
                 );
             }
         }
-        Mark::Line => {
+        Mark::Line | Mark::Boxed(_) => {
+            for &g in guides {
+                let _ = writeln!(
+                    s,
+                    r##"<line x1="{LEFT}" x2="{}" y1="{1:.2}" y2="{1:.2}" stroke="#000" stroke-dasharray="6 4"/>"##,
+                    LEFT + w,
+                    py(g)
+                );
+            }
             let pts: Vec<String> = panel
                 .points
                 .iter()

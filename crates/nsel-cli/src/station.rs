@@ -26,6 +26,10 @@ pub struct StationArgs {
     /// from each maneuver) to FILE.
     #[arg(long, value_name = "FILE")]
     oem: Option<PathBuf>,
+    /// Also draw the campaign as SVG into DIR: longitude.svg and latitude.svg (with the box
+    /// lines), vectors.svg (inclination and eccentricity vectors), maneuvers.svg (dv per maneuver).
+    #[arg(long, value_name = "DIR")]
+    plot: Option<PathBuf>,
     /// No progress line on stderr (it is off anyway when stderr is not a terminal).
     #[arg(long)]
     quiet: bool,
@@ -87,6 +91,10 @@ pub fn run_station(args: &StationArgs) -> Result<(), Failure> {
             creation_date(args.creation_date.as_deref())?,
         )?;
         emit(Some(path), &oem)?;
+    }
+    if let Some(dir) = &args.plot {
+        crate::plot::write_station_figures(dir, &scenario, &campaign)
+            .map_err(|message| Failure { code: 73, message })?;
     }
     emit(args.output.as_deref(), &text)
 }

@@ -98,6 +98,42 @@ fn a_short_campaign_in_every_format() {
     );
     let table = nsel(&["station-keep", p, "--quiet"]);
     assert!(String::from_utf8_lossy(&table.stdout).contains("time outside the box 0 s"));
+
+    // --plot DIR: the four figures, each panel with its data; the box panels with dashed lines
+    // at +-0.05 deg.
+    let dir = path.with_file_name("plots");
+    let _ = std::fs::remove_dir_all(&dir);
+    let plotted = nsel(&["station-keep", p, "--plot", dir.to_str().unwrap()]);
+    assert_eq!(plotted.status.code(), Some(0));
+    let svg = |file: &str| std::fs::read_to_string(dir.join(file)).unwrap();
+    for (file, title, panels) in [
+        ("longitude.svg", "short: longitude offset and box", 1),
+        ("latitude.svg", "short: latitude and box", 1),
+        (
+            "vectors.svg",
+            "short: inclination and eccentricity vectors",
+            4,
+        ),
+        ("maneuvers.svg", "short: dv per maneuver", 2),
+    ] {
+        let text = svg(file);
+        assert!(text.starts_with("<svg") && text.contains(title), "{file}");
+        assert_eq!(text.matches(r##"stroke="#444""##).count(), panels, "{file}");
+        let dashed = text.matches("stroke-dasharray").count();
+        assert_eq!(dashed, if panels == 1 { 2 } else { 0 }, "{file}");
+    }
+    // A polyline of every sample (four days every 10 minutes) in each trajectory panel, and a
+    // stem of every maneuver in each dv panel.
+    let lon = svg("longitude.svg");
+    let polyline = lon.split("<polyline points=\"").nth(1).unwrap();
+    let samples = polyline.split('"').next().unwrap().split(' ').count();
+    assert!(samples > 4 * 144, "{samples}");
+    assert_eq!(
+        svg("maneuvers.svg").matches("<circle").count(),
+        2 * maneuvers.len()
+    );
+    let bad = nsel(&["station-keep", p, "--plot", p]);
+    assert_eq!(bad.status.code(), Some(73));
 }
 
 #[test]
