@@ -33,6 +33,7 @@ from nsel._nsel import (
     ShootingError,
     SolverError,
     Spacecraft,
+    StationKeepingReport,
     Trajectory,
     __version__,
     cartesian_from_classical,
@@ -51,6 +52,7 @@ from nsel._nsel import (
     propagate,
     read_opm,
     solve_impulses,
+    station_keep,
 )
 
 __all__ = [
@@ -69,6 +71,7 @@ __all__ = [
     "ShootingError",
     "SolverError",
     "Spacecraft",
+    "StationKeepingReport",
     "Trajectory",
     "__version__",
     "cartesian_from_classical",
@@ -87,4 +90,5 @@ __all__ = [
     "propagate",
     "read_opm",
     "solve_impulses",
+    "station_keep",
 ]
