@@ -115,7 +115,11 @@ def test_scenario_files_agree_with_the_cli(k: int) -> None:
     assert len(p.history_time) == len(cli["history"])
 
 
-@pytest.mark.parametrize("path", sorted(SCENARIOS.glob("*.toml")), ids=lambda p: p.stem)
+# Every planning scenario (a `[station]` campaign is `nsel station-keep`'s, tested in test_station.py).
+PLAN_SCENARIOS = sorted(p for p in SCENARIOS.glob("*.toml") if "[station]" not in p.read_text())
+
+
+@pytest.mark.parametrize("path", PLAN_SCENARIOS, ids=lambda p: p.stem)
 def test_to_json_is_the_cli_output(path: Path) -> None:
     """Same code, same numbers: the report is byte for byte the command line's (which adds the
     final newline)."""

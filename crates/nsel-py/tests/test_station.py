@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import json
+import re
 import subprocess
 from pathlib import Path
 
@@ -69,7 +70,7 @@ def test_the_arrays_agree_with_the_summary(short_file: Path) -> None:
     assert set(report.maneuver_cycle.tolist()) <= {0, 1}
     assert np.all((report.maneuver_time > 0) & (report.maneuver_time < 4 * 86400.0))
     opm = report.to_opm(creation_date="2027-01-01T00:00:00 UTC")
-    assert opm.count("MAN_EPOCH_IGNITION") == m and "CREATION_DATE = 2027-01-01T00:00:00" in opm
+    assert opm.count("MAN_EPOCH_IGNITION") == m and re.search(r"^CREATION_DATE\s+= 2027-01-01T00:00:00", opm, re.M)
     assert "StationKeepingReport(" in repr(report)
 
 
@@ -101,7 +102,7 @@ def test_bad_scenarios_raise_the_scenario_errors(tmp_path: Path) -> None:
         nsel.station_keep(SHORT_STATION.replace("cycle_days = 2", "cycle_days = 1"))
     assert info.value.key == "station.cycle_days"
     with pytest.raises(nsel.ScenarioFileError) as info:
-        nsel.station_keep(SHORT_STATION.replace('model = "perturbed"', 'model = "two-body"'))
+        nsel.station_keep(SHORT_STATION.replace('model = "perturbed"\ngravity = [4, 4]', 'model = "two-body"'))
     assert info.value.key == "dynamics.model"
     with pytest.raises(nsel.ScenarioFileError) as info:
         nsel.station_keep(SHORT_STATION.replace("[station]", "[station]\nbox = 1"))
