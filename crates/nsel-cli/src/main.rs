@@ -9,6 +9,7 @@ mod drift_output;
 mod montecarlo;
 mod output;
 mod plot;
+mod progress;
 mod station;
 
 use std::path::{Path, PathBuf};

@@ -2,10 +2,8 @@
 //! is deterministic in (seed, run), so the output does not depend on `--workers`.
 
 use std::fmt::Write as _;
-use std::io::IsTerminal;
 use std::path::PathBuf;
 
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use nsel_scenario::{MonteCarloRuns, SUMMARY_NAMES, Scenario, monte_carlo_json};
 
 use crate::{Failure, Format, emit};
@@ -50,17 +48,10 @@ pub(crate) fn run(args: &MonteCarloArgs) -> Result<(), Failure> {
         || std::thread::available_parallelism().map_or(1, usize::from),
         |w| w as usize,
     );
-    let bar = ProgressBar::with_draw_target(
-        Some(args.runs),
-        if args.quiet || !std::io::stderr().is_terminal() {
-            ProgressDrawTarget::hidden()
-        } else {
-            ProgressDrawTarget::stderr()
-        },
-    );
-    bar.set_style(
-        ProgressStyle::with_template("{bar:40} {pos}/{len} runs, {per_sec}, {eta} left")
-            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    let bar = crate::progress::bar(
+        args.runs,
+        args.quiet,
+        "{bar:40} {pos}/{len} runs, {per_sec}, {eta} left",
     );
     let runs = scenario.monte_carlo(seed, args.runs as usize, workers, &|done| {
         bar.set_position(done as u64);

@@ -1,6 +1,5 @@
 //! `nsel station-keep`: a station-keeping campaign from a scenario with a `[station]` table.
 
-use std::io::IsTerminal;
 use std::ops::ControlFlow;
 use std::path::PathBuf;
 
@@ -30,7 +29,7 @@ pub struct StationArgs {
     /// lines), vectors.svg (inclination and eccentricity vectors), maneuvers.svg (dv per maneuver).
     #[arg(long, value_name = "DIR")]
     plot: Option<PathBuf>,
-    /// No progress line on stderr (it is off anyway when stderr is not a terminal).
+    /// No progress bar on stderr (it is off anyway when stderr is not a terminal).
     #[arg(long)]
     quiet: bool,
     /// CREATION_DATE of the OPM and OEM, e.g. "2027-01-01T00:00:00 UTC" (default:
@@ -48,17 +47,16 @@ pub fn run_station(args: &StationArgs) -> Result<(), Failure> {
     }
     let origin = args.scenario.display().to_string();
     let scenario = StationScenario::from_path(&args.scenario)?;
-    let show = !args.quiet && std::io::stderr().is_terminal();
+    let bar = crate::progress::bar(
+        0,
+        args.quiet,
+        "{bar:40} cycle {pos} of {len}, {msg}, {eta} left",
+    );
     let campaign = scenario
         .run(&mut |c| {
-            if show {
-                eprint!(
-                    "\rnsel station-keep: cycle {} of {}, dv so far {:.3} m/s   ",
-                    c.index + 1,
-                    c.count,
-                    c.dv_so_far
-                );
-            }
+            bar.set_length(c.count as u64);
+            bar.set_position(c.index as u64 + 1);
+            bar.set_message(format!("dv so far {:.3} m/s", c.dv_so_far));
             ControlFlow::Continue(())
         })
         .map_err(|e| {
@@ -70,9 +68,7 @@ pub fn run_station(args: &StationArgs) -> Result<(), Failure> {
             f.message = format!("{origin}: {}", f.message);
             f
         })?;
-    if show {
-        eprintln!();
-    }
+    bar.finish_and_clear();
     let report = station_report(&scenario, &campaign)?;
     let text = match args.format {
         Format::Table => station_table(&report),
