@@ -201,9 +201,10 @@ impl From<CoreError> for PyErr {
         let error = e.error;
         raise(
             |ex| match &error {
-                Error::Infeasible { .. } | Error::Unreachable { .. } | Error::Escaped { .. } => {
-                    &ex.infeasible
-                }
+                Error::Infeasible { .. }
+                | Error::Unreachable { .. }
+                | Error::Escaped { .. }
+                | Error::Limited { .. } => &ex.infeasible,
                 Error::Solver { .. } | Error::SolverSetup { .. } => &ex.solver,
                 Error::ShootingNotConverged { .. } => &ex.shooting,
                 Error::NonFinite { .. }
@@ -235,6 +236,18 @@ impl From<CoreError> for PyErr {
                 Error::Escaped { .. } => {
                     exc.setattr("residual", None::<f64>)?;
                     exc.setattr("elements", Vec::<&str>::new())
+                }
+                Error::Limited {
+                    limit,
+                    cap_m_s,
+                    min_feasible_cap_m_s,
+                    ..
+                } => {
+                    exc.setattr("residual", None::<f64>)?;
+                    exc.setattr("elements", Vec::<&str>::new())?;
+                    exc.setattr("limit", *limit)?;
+                    exc.setattr("cap_m_s", *cap_m_s)?;
+                    exc.setattr("min_feasible_cap_m_s", *min_feasible_cap_m_s)
                 }
                 Error::ShootingNotConverged {
                     iterations,

@@ -13,6 +13,7 @@ mod arrays;
 mod batch;
 mod elements;
 mod errors;
+mod limits;
 mod linear;
 mod messages;
 mod planning;
@@ -50,6 +51,7 @@ fn nsel_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(propagation::propagate, m)?)?;
     m.add_class::<propagation::PyDynamics>()?;
     m.add_class::<propagation::PySpacecraft>()?;
+    m.add_class::<limits::PyLimits>()?;
     m.add_class::<propagation::PyTrajectory>()?;
     m.add_function(wrap_pyfunction!(station::station_keep, m)?)?;
     m.add_class::<station::PyStationKeepingReport>()?;

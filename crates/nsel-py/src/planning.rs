@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use std::ops::ControlFlow;
 
 use nsel_core::plan::{
-    BurnLocations, ElementErrors, HistorySample, Plan, PlanConfig, SolverKind, Strategy,
+    BurnLocations, ElementErrors, HistorySample, Limits, Plan, PlanConfig, SolverKind, Strategy,
     TargetElements, burn_count,
 };
 use nsel_core::{CartesianState, MU_EARTH};
@@ -22,6 +22,7 @@ use pyo3::types::PyBytes;
 use crate::arrays::{StateArrays, int_out, matrix, matrix_out, vec_out, vector, vector_of};
 use crate::elements::classical;
 use crate::errors::{CoreError, CoreResultExt, invalid_input, scenario_error};
+use crate::limits::PyLimits;
 use crate::propagation::{PyDynamics, PySpacecraft};
 
 /// Degrees to radians, written as the scenario files are read (`spacing_deg * DEG_TO_RAD`), so the same
@@ -145,7 +146,7 @@ fn phased(
 /// paper's examples (`Scenario.paper_example`), or from arrays:
 ///
 /// Scenario(initial, target, burn_spacing_deg, revolutions, mu=MU_EARTH, strategy="feedback",
-/// name=None, ..., dynamics=None, spacecraft=None)
+/// name=None, ..., dynamics=None, spacecraft=None, dlambda=None, burn_locations="grid", limits=None)
 ///
 /// Parameters
 /// ----------
@@ -185,6 +186,10 @@ fn phased(
 ///     start (a relocation by dlambda when a is unchanged). Not with a six-entry target.
 /// burn_locations : {"grid", "free"}, optional
 ///     "grid" (the paper's burns every burn_spacing_deg) or "free" (anywhere on the orbit).
+/// limits : Limits or None, optional
+///     Operational limits (per-burn cap, axes, per-axis caps, windows), applied in every
+///     revolution and shooting iteration; a target they cannot reach raises InfeasibleError with
+///     the binding limit and, for a cap, the smallest feasible one. Not with "free" locations.
 ///
 /// Raises
 /// ------
@@ -223,7 +228,7 @@ impl PyScenario {
 #[pymethods]
 impl PyScenario {
     #[new]
-    #[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback", solver = "structured", name = None, epoch = None, mass_kg = None, isp_s = None, dynamics = None, spacecraft = None, dlambda = None, burn_locations = "grid"))]
+    #[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback", solver = "structured", name = None, epoch = None, mass_kg = None, isp_s = None, dynamics = None, spacecraft = None, dlambda = None, burn_locations = "grid", limits = None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         initial: &Bound<'_, PyAny>,
@@ -241,6 +246,7 @@ impl PyScenario {
         spacecraft: Option<PyRef<'_, PySpacecraft>>,
         dlambda: Option<f64>,
         burn_locations: &str,
+        limits: Option<PyRef<'_, PyLimits>>,
     ) -> PyResult<Self> {
         let epoch = epoch
             .map(|text| Epoch::parse(text).map_err(|e| invalid_input(format!("epoch: {e}"))))
@@ -257,6 +263,7 @@ impl PyScenario {
             mu,
             strategy: parse_strategy(strategy)?,
             burn_locations: parse_burn_locations(burn_locations)?,
+            limits: limits.map_or(Limits::NONE, |l| l.inner),
             ..PlanConfig::new(burn_spacing_deg * DEG_TO_RAD, revolutions)
         }
         .with_solver(parse_solver(solver)?);
@@ -516,6 +523,17 @@ impl PyPlan {
     #[getter]
     fn total_dv(&self) -> f64 {
         self.plan.total_dv()
+    }
+
+    /// Each burn's propellant, kg, (N,), by the rocket equation with the mass decreasing burn by
+    /// burn (from the scenario's mass_kg and isp_s; the JSON's `propellant_kg`); None without
+    /// them. Reported, not optimised: the least dv is the least propellant for impulses.
+    #[getter]
+    fn propellant<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
+        self.scenario
+            .spacecraft
+            .propellant_kg(&self.plan)
+            .map(|p| vec_out(py, p))
     }
 
     /// Sum of the per-revolution certified lower bounds on the optimal cost, m/s.
@@ -891,6 +909,10 @@ impl PyPlan {
 /// burn_locations : {"grid", "free"}, optional
 ///     "grid" (the paper's burns every burn_spacing_deg) or "free" (anywhere on the orbit, by an
 ///     exchange method started from that grid, certified over the continuum).
+/// limits : Limits or None, optional
+///     Operational limits (per-burn cap, axes, per-axis caps, windows), applied in every
+///     revolution and shooting iteration; a target they cannot reach raises InfeasibleError with
+///     the binding limit and, for a cap, the smallest feasible one. Not with "free" locations.
 ///
 /// Returns
 /// -------
@@ -906,7 +928,7 @@ impl PyPlan {
 /// SolverError
 ///     The conic solver failed; ShootingError if shooting did not converge.
 #[pyfunction]
-#[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback", solver = "structured", epoch = None, mass_kg = None, isp_s = None, dynamics = None, spacecraft = None, dlambda = None, burn_locations = "grid"))]
+#[pyo3(signature = (initial, target, burn_spacing_deg, revolutions, mu = MU_EARTH, strategy = "feedback", solver = "structured", epoch = None, mass_kg = None, isp_s = None, dynamics = None, spacecraft = None, dlambda = None, burn_locations = "grid", limits = None))]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn plan(
     py: Python<'_>,
@@ -924,6 +946,7 @@ pub(crate) fn plan(
     spacecraft: Option<PyRef<'_, PySpacecraft>>,
     dlambda: Option<f64>,
     burn_locations: &str,
+    limits: Option<PyRef<'_, PyLimits>>,
 ) -> PyResult<PyPlan> {
     PyScenario::new(
         initial,
@@ -941,6 +964,7 @@ pub(crate) fn plan(
         spacecraft,
         dlambda,
         burn_locations,
+        limits,
     )?
     .run(py)
 }

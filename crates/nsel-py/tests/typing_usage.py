@@ -67,6 +67,15 @@ def planning() -> dict[str, Any]:
     final_ns: dict[str, float] = plan.final_error_nonsingular
     rf, vf = plan.final_state
     history: F64 = plan.history_classical - plan.history_nonsingular
+    limits = nsel.Limits(max_dv_per_burn_m_s=0.5, axes=["t", "n"], axis_max_m_s={"n": 2.0}, windows_deg=[(0.0, 180.0)])
+    caps: tuple[float | None, str, dict[str, float], list[tuple[float, float]]] = (
+        limits.max_dv_per_burn_m_s,
+        limits.axes,
+        limits.axis_max_m_s,
+        limits.windows_deg,
+    )
+    limited = nsel.plan([42164e3, 0.2, 0.17, 0.0, 0.0, 0.0], [42164.1e3, 0.21, 0.18, 1e-3, 1e-3], 5.0, 1, mass_kg=3000.0, isp_s=300.0, limits=nsel.Limits(axes="tn"))
+    propellant: F64 | None = limited.propellant
     errors: F64 = plan.history_error
     t: F64 = plan.history_time
     json_text: str = plan.to_json()

@@ -3,6 +3,8 @@
 
 use serde::Deserialize;
 
+use crate::limits::LimitsTable;
+
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct ScenarioFile {
@@ -103,13 +105,4 @@ pub(crate) struct PlanTable {
     pub burn_at_start: Option<bool>,
     pub min_radius_km: Option<f64>,
     pub min_burn_m_s: Option<f64>,
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub(crate) struct LimitsTable {
-    pub max_dv_per_burn_m_s: Option<f64>,
-    pub axes: Option<Vec<String>>,
-    pub axis_max_m_s: Option<std::collections::BTreeMap<String, f64>>,
-    pub windows_deg: Option<Vec<[f64; 2]>>,
 }

@@ -23,6 +23,7 @@ pub mod station;
 pub use dispersion::{Errors, MonteCarloRuns, SUMMARY_NAMES, Statistic, monte_carlo_json};
 pub use dynamics::{Dynamics, MAX_GRAVITY_DEGREE, Model};
 pub use error::ScenarioError;
+pub use limits::LimitsTable;
 pub use nsel_ccsds::{Epoch, TimeSystem};
 /// The error of the perturbed propagation (nsel-sim), carried by [`ScenarioError::Sim`].
 pub use nsel_sim::Error as SimError;

@@ -9,26 +9,54 @@
 //! ```
 //!
 //! Each bad value is a [`ScenarioError::Value`] naming its key (`limits.axes`, ...): exit 65.
+//! The Python bindings' `nsel.Limits` reads the same keys through [`LimitsTable::limits`].
 
 use std::collections::BTreeMap;
 use std::path::Path;
 
 use nsel_core::plan::{Axes, Limits, Windows};
+use serde::Deserialize;
 
 use crate::error::ScenarioError;
-use crate::file::LimitsTable;
+
+/// The keys of a `[limits]` table as given, each optional.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LimitsTable {
+    /// Cap on every burn's |dv|, m/s.
+    pub max_dv_per_burn_m_s: Option<f64>,
+    /// The allowed components, letters of "rtn" (all three when absent).
+    pub axes: Option<Vec<String>>,
+    /// Per-component caps, m/s, keyed "r", "t" or "n".
+    pub axis_max_m_s: Option<BTreeMap<String, f64>>,
+    /// True-longitude windows `[start, end]`, deg (mod 360).
+    pub windows_deg: Option<Vec<[f64; 2]>>,
+}
+
+impl LimitsTable {
+    /// The planner's limits of these keys.
+    ///
+    /// # Errors
+    /// `(key, problem)` for the first bad value (`key` without the `limits.` prefix).
+    pub fn limits(&self) -> Result<Limits, (&'static str, String)> {
+        table_limits(self)
+    }
+}
 
 /// The limits of a scenario's `[limits]` table (none without it).
 pub(crate) fn limits(path: &Path, table: Option<&LimitsTable>) -> Result<Limits, ScenarioError> {
-    let Some(t) = table else {
-        return Ok(Limits::NONE);
-    };
-    let error = |key: &str, problem: String| ScenarioError::Value {
-        path: path.to_path_buf(),
-        key: format!("limits.{key}"),
-        problem,
-    };
-    let positive = |key: &str, u: f64| {
+    table
+        .map_or(Ok(Limits::NONE), table_limits)
+        .map_err(|(key, problem)| ScenarioError::Value {
+            path: path.to_path_buf(),
+            key: format!("limits.{key}"),
+            problem,
+        })
+}
+
+fn table_limits(t: &LimitsTable) -> Result<Limits, (&'static str, String)> {
+    let error = |key: &'static str, problem: String| (key, problem);
+    let positive = |key: &'static str, u: f64| {
         if u.is_finite() && u > 0.0 {
             Ok(u)
         } else {

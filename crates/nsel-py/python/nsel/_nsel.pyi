@@ -2,7 +2,7 @@
 mypy.stubtest). Units: m, m/s, s, rad unless a name says otherwise."""
 
 from os import PathLike
-from collections.abc import Callable
+from collections.abc import Callable, Mapping, Sequence
 from typing import Any, Final, Literal, TypeAlias, final
 
 import numpy as np
@@ -21,6 +21,7 @@ __all__ = [
     "Dynamics",
     "InfeasibleError",
     "InvalidInputError",
+    "Limits",
     "NselError",
     "Opm",
     "Plan",
@@ -76,10 +77,17 @@ class ScenarioNotFoundError(ScenarioReadError, FileNotFoundError):
     """A scenario file that does not exist."""
 
 class InfeasibleError(NselError):
-    """The burns cannot produce the requested element change (or its execution escaped)."""
+    """The burns cannot produce the requested element change (or its execution escaped).
+
+    Under operational limits, ``limit`` names the binding one (``"max_dv_per_burn_m_s"``,
+    ``"axes"``, ``"axis_max_m_s"`` or ``"windows_deg"``), and for a cap ``cap_m_s`` is the cap
+    and ``min_feasible_cap_m_s`` the smallest feasible one; these are absent otherwise."""
 
     residual: float | None
     elements: list[str]
+    limit: str
+    cap_m_s: float | None
+    min_feasible_cap_m_s: float | None
 
 class SolverError(NselError):
     """The conic solver stopped without solving the problem."""
@@ -157,6 +165,7 @@ class Scenario:
         spacecraft: Spacecraft | None = None,
         dlambda: float | None = None,
         burn_locations: _BurnLocations = "grid",
+        limits: Limits | None = None,
     ) -> Scenario: ...
     @staticmethod
     def from_file(path: str | PathLike[str]) -> Scenario: ...
@@ -195,6 +204,8 @@ class Plan:
 
     @property
     def total_dv(self) -> float: ...
+    @property
+    def propellant(self) -> _F64 | None: ...
     @property
     def total_lower_bound(self) -> float: ...
     @property
@@ -278,6 +289,7 @@ def plan(
     spacecraft: Spacecraft | None = None,
     dlambda: float | None = None,
     burn_locations: _BurnLocations = "grid",
+    limits: Limits | None = None,
 ) -> Plan: ...
 
 # CCSDS messages.
@@ -366,6 +378,27 @@ class Spacecraft:
     def srp_area_m2(self) -> float | None: ...
     @property
     def cr(self) -> float | None: ...
+
+@final
+class Limits:
+    """Operational limits of the burns (a scenario's [limits] table): per-burn cap, axes, per-axis
+    caps [m/s] and true-longitude windows [deg]."""
+
+    def __new__(
+        cls,
+        max_dv_per_burn_m_s: float | None = None,
+        axes: str | Sequence[str] = "rtn",
+        axis_max_m_s: Mapping[str, float] | None = None,
+        windows_deg: Sequence[tuple[float, float]] | None = None,
+    ) -> Limits: ...
+    @property
+    def max_dv_per_burn_m_s(self) -> float | None: ...
+    @property
+    def axes(self) -> str: ...
+    @property
+    def axis_max_m_s(self) -> dict[str, float]: ...
+    @property
+    def windows_deg(self) -> list[tuple[float, float]]: ...
 
 @final
 class Trajectory:

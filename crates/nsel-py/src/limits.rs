@@ -1,0 +1,137 @@
+//! `nsel.Limits`: the operational limits of a plan, the keys of a scenario's `[limits]` table
+//! (read by the same code, `nsel_scenario::LimitsTable`).
+
+use std::collections::BTreeMap;
+
+use nsel_core::plan::{Axes, Limits};
+use nsel_scenario::LimitsTable;
+use pyo3::prelude::*;
+
+use crate::errors::invalid_input;
+
+/// Operational limits of the burns: a per-burn dv cap, the allowed thrust axes, per-axis caps and
+/// true-longitude windows; each keeps the problem convex, so the plan stays optimal and certified.
+///
+/// Limits(max_dv_per_burn_m_s=None, axes="rtn", axis_max_m_s=None, windows_deg=None)
+///
+/// Parameters
+/// ----------
+/// max_dv_per_burn_m_s : float or None, optional
+///     Cap on every burn's |dv| [m/s], > 0.
+/// axes : str or sequence of str, optional
+///     The components a burn may use, letters of "rtn" (radial, in-track, cross-track): "tn" or
+///     ["t", "n"]. The others are fixed at 0.
+/// axis_max_m_s : dict or None, optional
+///     Caps on single components [m/s], keyed "r", "t" or "n": {"n": 2.0, "t": 0.3}.
+/// windows_deg : sequence of (start, end) or None, optional
+///     True-longitude ranges of each orbit (mod 360, deg) in which burns may be placed.
+///
+/// Raises
+/// ------
+/// InvalidInputError
+///     A cap that is not finite and > 0, an unknown or repeated axis, a bad or overlapping window.
+#[pyclass(frozen, eq, module = "nsel", name = "Limits")]
+#[derive(Clone, PartialEq)]
+pub(crate) struct PyLimits {
+    pub(crate) inner: Limits,
+}
+
+#[pymethods]
+impl PyLimits {
+    #[new]
+    #[pyo3(signature = (max_dv_per_burn_m_s = None, axes = None, axis_max_m_s = None, windows_deg = None))]
+    #[pyo3(
+        text_signature = "(max_dv_per_burn_m_s=None, axes='rtn', axis_max_m_s=None, windows_deg=None)"
+    )]
+    fn new(
+        max_dv_per_burn_m_s: Option<f64>,
+        axes: Option<&Bound<'_, PyAny>>,
+        axis_max_m_s: Option<BTreeMap<String, f64>>,
+        windows_deg: Option<Vec<(f64, f64)>>,
+    ) -> PyResult<Self> {
+        let axes = axes
+            .map(|a| match a.extract::<String>() {
+                Ok(letters) => Ok(vec![letters]),
+                Err(_) => a
+                    .extract::<Vec<String>>()
+                    .map_err(|_| invalid_input("axes: expected a str or a sequence of str")),
+            })
+            .transpose()?;
+        let table = LimitsTable {
+            max_dv_per_burn_m_s,
+            axes,
+            axis_max_m_s,
+            windows_deg: windows_deg.map(|w| w.into_iter().map(|(a, b)| [a, b]).collect()),
+        };
+        let inner = table
+            .limits()
+            .map_err(|(key, problem)| invalid_input(format!("{key}: {problem}")))?;
+        Ok(Self { inner })
+    }
+
+    /// Cap on every burn's |dv| [m/s], or None.
+    #[getter]
+    fn max_dv_per_burn_m_s(&self) -> Option<f64> {
+        self.inner.max_dv_per_burn
+    }
+
+    /// The allowed components, letters of "rtn".
+    #[getter]
+    fn axes(&self) -> String {
+        axes_letters(self.inner.axes)
+    }
+
+    /// Caps on single allowed components [m/s], keyed "r", "t" or "n".
+    #[getter]
+    fn axis_max_m_s(&self) -> BTreeMap<String, f64> {
+        Axes::LETTERS
+            .iter()
+            .zip(self.inner.axis_max)
+            .filter_map(|(l, u)| u.map(|u| (l.to_string(), u)))
+            .collect()
+    }
+
+    /// The windows [(start, end)], deg, sorted by start; empty when every longitude is open.
+    #[getter]
+    fn windows_deg(&self) -> Vec<(f64, f64)> {
+        self.inner
+            .windows
+            .spans()
+            .iter()
+            .map(|&[a, b]| (a.to_degrees(), b.to_degrees()))
+            .collect()
+    }
+
+    fn __repr__(&self) -> String {
+        let cap = self
+            .inner
+            .max_dv_per_burn
+            .map_or_else(|| "None".to_string(), |u| format!("{u:?}"));
+        let caps: Vec<String> = self
+            .axis_max_m_s()
+            .iter()
+            .map(|(k, u)| format!("'{k}': {u:?}"))
+            .collect();
+        let windows: Vec<String> = self
+            .windows_deg()
+            .iter()
+            .map(|(a, b)| format!("({a:?}, {b:?})"))
+            .collect();
+        format!(
+            "Limits(max_dv_per_burn_m_s={cap}, axes='{}', axis_max_m_s={{{}}}, windows_deg=[{}])",
+            self.axes(),
+            caps.join(", "),
+            windows.join(", ")
+        )
+    }
+}
+
+/// "rtn", or the allowed subset of it.
+fn axes_letters(axes: Axes) -> String {
+    Axes::LETTERS
+        .iter()
+        .enumerate()
+        .filter(|&(k, _)| axes.contains(k))
+        .map(|(_, l)| *l)
+        .collect()
+}
