@@ -42,6 +42,7 @@ fn nsel_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(linear::linear_map_accuracy, m)?)?;
     m.add_function(wrap_pyfunction!(planning::plan, m)?)?;
     m.add_function(wrap_pyfunction!(planning::solve_impulses, m)?)?;
+    m.add_function(wrap_pyfunction!(limits::min_feasible_cap, m)?)?;
     m.add_function(wrap_pyfunction!(batch::monte_carlo_chunk, m)?)?;
     m.add_class::<planning::PyScenario>()?;
     m.add_class::<planning::PyPlan>()?;

@@ -5,9 +5,11 @@ use std::collections::BTreeMap;
 
 use nsel_core::plan::{Axes, Limits};
 use nsel_scenario::LimitsTable;
+use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 
-use crate::errors::invalid_input;
+use crate::arrays::{matrix, matrix_out, vec_out, vector_of};
+use crate::errors::{CoreResultExt, invalid_input};
 
 /// Operational limits of the burns: a per-burn dv cap, the allowed thrust axes, per-axis caps and
 /// true-longitude windows; each keeps the problem convex, so the plan stays optimal and certified.
@@ -134,4 +136,59 @@ fn axes_letters(axes: Axes) -> String {
         .filter(|&(k, _)| axes.contains(k))
         .map(|(_, l)| *l)
         .collect()
+}
+
+/// The smallest feasible cap with its evidence: `(cap, lower, ray, dv)`.
+type MinCapOut<'py> = (
+    f64,
+    f64,
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray2<f64>>,
+);
+
+/// The smallest per-burn cap u under which B dv = de is feasible at all: u = min max_j ||dv_j||
+/// (nsel_core::plan::limits::min_feasible_cap, a certified bound from its dual).
+///
+/// Parameters
+/// ----------
+/// b : array_like, (m, 3N)
+///     Control matrix, as for `solve_impulses` (1 to 6 rows).
+/// de : array_like, (m,)
+///     Required change in the rows of b.
+/// axes : str, optional
+///     The components the burns may use, letters of "rtn" (the others are fixed at 0).
+///
+/// Returns
+/// -------
+/// cap : float
+///     A cap that is feasible [m/s]: the largest burn of `dv` (within about 1e-10 of `lower`).
+/// lower : float
+///     Certified lower bound [m/s]: every cap below it is infeasible.
+/// ray : numpy.ndarray of float64, (m,)
+///     The dual ray that certifies `lower`: sum_j ||B_j^T ray|| = 1 and ray.de = lower.
+/// dv : numpy.ndarray of float64, (N, 3)
+///     A plan with B dv = de whose largest burn is `cap`.
+///
+/// Raises
+/// ------
+/// InvalidInputError
+///     Wrong shapes, non-finite values, unknown axes.
+/// InfeasibleError
+///     de is outside the range of B (no cap helps).
+#[pyfunction]
+#[pyo3(signature = (b, de, axes = "rtn"))]
+pub(crate) fn min_feasible_cap<'py>(
+    py: Python<'py>,
+    b: &Bound<'py, PyAny>,
+    de: &Bound<'py, PyAny>,
+    axes: &str,
+) -> PyResult<MinCapOut<'py>> {
+    let b = matrix(b, "b")?;
+    let de = vector_of(de, "de", &[b.nrows()])?;
+    let axes = Axes::parse(axes).py_context("axes")?;
+    let cap = py
+        .detach(move || nsel_core::plan::min_feasible_cap(&b, &de, axes))
+        .py()?;
+    let dv = matrix_out(py, cap.dv.len(), 3, |i, j| cap.dv[i][j]);
+    Ok((cap.value(), cap.lower, vec_out(py, cap.ray), dv))
 }

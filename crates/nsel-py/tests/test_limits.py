@@ -105,3 +105,28 @@ def test_bad_limits_raise_invalid_input(kwargs: dict[str, object], key: str) -> 
 def test_free_locations_with_limits_are_refused() -> None:
     with pytest.raises(nsel.InvalidInputError, match="free"):
         example3(burn_locations="free", limits=nsel.Limits(max_dv_per_burn_m_s=0.5))
+
+
+def test_min_feasible_cap_of_your_own_b() -> None:
+    # Two burns that both move the one row by their in-track dv: 2 is reached with two burns of 1.
+    b = np.array([[0.0, 1.0, 0.0, 0.0, 1.0, 0.0]])
+    cap, lower, ray, dv = nsel.min_feasible_cap(b, [2.0])
+    assert cap == pytest.approx(1.0, rel=1e-9) and lower <= cap * (1 + 1e-12)
+    np.testing.assert_allclose(b @ dv.reshape(-1), [2.0], rtol=1e-12)
+    # A random B: the ray certifies the lower bound, the plan the cap.
+    rng = np.random.default_rng(7)
+    b = rng.normal(size=(5, 3 * 24))
+    de = rng.normal(size=5)
+    cap, lower, ray, dv = nsel.min_feasible_cap(b, de, axes="tn")
+    blocks = b.reshape(5, 24, 3).transpose(1, 2, 0)  # (N, 3, m): B_j^T
+    assert np.sum(np.linalg.norm(blocks[:, 1:, :] @ ray, axis=1)) == pytest.approx(1.0, rel=1e-9)
+    assert ray @ de == pytest.approx(lower, rel=1e-9)
+    assert np.all(dv[:, 0] == 0.0)
+    np.testing.assert_allclose(b @ dv.reshape(-1), de, rtol=1e-9, atol=1e-9)
+    assert np.max(np.linalg.norm(dv, axis=1)) == pytest.approx(cap, rel=1e-12)
+    assert lower <= cap <= lower * (1 + 1e-8)
+    # A change the allowed axes cannot make at all.
+    with pytest.raises(nsel.InfeasibleError):
+        nsel.min_feasible_cap(np.array([[0.0, 1.0, 0.0]]), [1.0], axes="n")
+    with pytest.raises(nsel.InvalidInputError, match="axes"):
+        nsel.min_feasible_cap(b, de, axes="q")

@@ -44,6 +44,7 @@ __all__ = [
     "hill_map",
     "hill_state",
     "linear_map_accuracy",
+    "min_feasible_cap",
     "monte_carlo_chunk",
     "nonsingular_from_cartesian",
     "nonsingular_from_classical",
@@ -332,6 +333,7 @@ class Opm:
 
 def read_opm(path: str | PathLike[str]) -> Opm: ...
 def solve_impulses(b: ArrayLike, de: ArrayLike, solver: _Solver = "structured") -> tuple[_F64, float, float]: ...
+def min_feasible_cap(b: ArrayLike, de: ArrayLike, axes: str = "rtn") -> tuple[float, float, _F64, _F64]: ...
 
 # Monte Carlo (nsel.batch spreads the chunks over a process pool or Dask).
 def monte_carlo_chunk(
