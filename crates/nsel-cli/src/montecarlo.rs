@@ -4,7 +4,7 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use nsel_scenario::{MonteCarloRuns, SUMMARY_NAMES, Scenario, monte_carlo_json};
+use nsel_scenario::{MonteCarloRuns, Scenario, monte_carlo_json};
 
 use crate::{Failure, Format, emit};
 
@@ -101,7 +101,7 @@ fn table(scenario: &Scenario, seed: u64, runs: &MonteCarloRuns) -> String {
 }
 
 fn csv(runs: &MonteCarloRuns) -> String {
-    let mut out = format!("run,{},converged,error\n", SUMMARY_NAMES.join(","));
+    let mut out = format!("run,{},converged,error\n", runs.names().join(","));
     for k in 0..runs.len() {
         let _ = write!(out, "{},{:e}", runs.start + k as u64, runs.total_dv[k]);
         for x in &runs.final_error[k * runs.columns..(k + 1) * runs.columns] {

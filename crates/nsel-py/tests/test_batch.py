@@ -105,3 +105,23 @@ def test_plot_draws_the_histograms() -> None:
     result = monte_carlo(nsel.Scenario.from_file(DISPERSED), 50)
     figure = result.plot(bins=10)
     assert len(figure.axes) == 6
+
+
+def test_a_phase_target_adds_the_phase_column(tmp_path: Path) -> None:
+    text = (SCENARIOS / "geo-relocation.toml").read_text()
+    text = text.replace("dlambda_deg = 10.0", "dlambda_deg = 1.0").replace("revolutions = 10", "revolutions = 3")
+    text = text.replace('strategy = "shooting"', 'strategy = "feedback"')
+    path = tmp_path / "relocation.toml"
+    path.write_text(text + "\n[errors]\ndv_magnitude_sigma = 0.01\nseed = 7\n")
+    scenario = nsel.Scenario.from_file(path)
+    result = monte_carlo(scenario, 6, chunk=4)
+    assert result.final_error_nonsingular.shape == (6, 6) and result.failures == 0
+    summary = result.summary()
+    assert summary["final_error_lambda"]["worst"] == np.max(np.abs(result.final_error_nonsingular[:, 5]))
+    assert 0.0 < summary["final_error_lambda"]["worst"] < 1e-2
+    pytest.importorskip("matplotlib")
+    import matplotlib
+
+    matplotlib.use("Agg")
+    figure = result.plot(bins=5)
+    assert sum(ax.get_visible() for ax in figure.axes) == 7

@@ -80,9 +80,9 @@ pub struct MonteCarloRuns {
     /// Total commanded velocity change of each run (the sum of its solves' costs), m/s.
     pub total_dv: Vec<f64>,
     /// Final nonsingular errors, achieved minus target, row-major with `columns` values per run
-    /// (a \[m\], xi, eta, zeta, psi).
+    /// (a \[m\], xi, eta, zeta, psi, and with a phase target the mean longitude, rad).
     pub final_error: Vec<f64>,
-    /// Values per run in `final_error`.
+    /// Values per run in `final_error`: 5, or 6 with a phase target.
     pub columns: usize,
     /// Whether each run ended within the scenario's tolerance.
     pub converged: Vec<bool>,
@@ -90,17 +90,19 @@ pub struct MonteCarloRuns {
     pub error: Vec<String>,
 }
 
-/// Columns of the final error of a plan.
+/// Columns of the final error of a plan whose phase is free.
 const COLUMNS: usize = 5;
 
-/// The names of the summarised quantities, with units: total dv, then the final errors.
-pub const SUMMARY_NAMES: [&str; 1 + COLUMNS] = [
+/// The names of the summarised quantities, with units: total dv, then the final errors, the
+/// last (the phase) only with a phase target ([`MonteCarloRuns::names`]).
+pub const SUMMARY_NAMES: [&str; 2 + COLUMNS] = [
     "total_dv (m/s)",
     "error a (m)",
     "error xi",
     "error eta",
     "error zeta",
     "error psi",
+    "error lambda (rad)",
 ];
 
 /// Statistics of one quantity over the runs that succeeded.
@@ -146,15 +148,22 @@ impl Statistic {
 }
 
 impl MonteCarloRuns {
-    fn new(start: u64, count: usize) -> Self {
+    /// No runs yet of `scenario`'s Monte Carlo, from run `start`.
+    fn new(scenario: &Scenario, start: u64, count: usize) -> Self {
+        let columns = COLUMNS + usize::from(scenario.target.mean_longitude().is_some());
         Self {
             start,
             total_dv: Vec::with_capacity(count),
-            final_error: Vec::with_capacity(count * COLUMNS),
-            columns: COLUMNS,
+            final_error: Vec::with_capacity(count * columns),
+            columns,
             converged: Vec::with_capacity(count),
             error: Vec::with_capacity(count),
         }
+    }
+
+    /// The names of the total dv and of each column of `final_error` ([`SUMMARY_NAMES`]).
+    pub fn names(&self) -> &'static [&'static str] {
+        &SUMMARY_NAMES[..=self.columns]
     }
 
     /// Number of runs.
@@ -177,7 +186,7 @@ impl MonteCarloRuns {
         let ok: Vec<usize> = (0..self.len())
             .filter(|&k| self.error[k].is_empty())
             .collect();
-        SUMMARY_NAMES
+        self.names()
             .iter()
             .enumerate()
             .map(|(column, name)| {
@@ -195,20 +204,26 @@ impl MonteCarloRuns {
 
     fn push(&mut self, outcome: nsel_core::Result<Plan>) {
         match outcome {
-            Ok(plan) => {
-                self.total_dv.push(plan.total_dv());
-                self.final_error
-                    .extend_from_slice(&plan.final_error_nonsingular());
-                self.converged.push(plan.converged());
-                self.error.push(String::new());
-            }
+            Ok(plan) => match plan.final_phase_error() {
+                Ok(phase) => {
+                    self.total_dv.push(plan.total_dv());
+                    self.final_error
+                        .extend_from_slice(&plan.final_error_nonsingular());
+                    self.final_error
+                        .extend(phase.into_iter().take(self.columns - COLUMNS));
+                    self.converged.push(plan.converged());
+                    self.error.push(String::new());
+                }
+                Err(e) => self.fail(&e.to_string()),
+            },
             Err(e) => self.fail(&e.to_string()),
         }
     }
 
     fn fail(&mut self, message: &str) {
         self.total_dv.push(f64::NAN);
-        self.final_error.extend([f64::NAN; COLUMNS]);
+        self.final_error
+            .extend(core::iter::repeat_n(f64::NAN, self.columns));
         self.converged.push(false);
         self.error.push(message.to_owned());
     }
@@ -258,7 +273,7 @@ impl Scenario {
         start: u64,
         count: usize,
     ) -> MonteCarloRuns {
-        let mut out = MonteCarloRuns::new(start, count);
+        let mut out = MonteCarloRuns::new(self, start, count);
         for run in start..start + count as u64 {
             out.push(self.fly_dispersed(model, seed, run));
         }
@@ -270,7 +285,7 @@ impl Scenario {
     pub fn monte_carlo_chunk(&self, seed: u64, start: u64, count: usize) -> MonteCarloRuns {
         self.with_dynamics(|model| Ok(self.runs_with(model, seed, start, count)))
             .unwrap_or_else(|e| {
-                let mut out = MonteCarloRuns::new(start, count);
+                let mut out = MonteCarloRuns::new(self, start, count);
                 (0..count).for_each(|_| out.fail(&e.to_string()));
                 out
             })
@@ -312,7 +327,7 @@ impl Scenario {
                     .collect()
             });
             chunks.sort_by_key(|c| c.start);
-            let mut out = MonteCarloRuns::new(0, runs);
+            let mut out = MonteCarloRuns::new(self, 0, runs);
             chunks.into_iter().for_each(|c| out.append(c));
             Ok(out)
         };

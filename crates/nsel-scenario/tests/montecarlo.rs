@@ -141,3 +141,43 @@ fn errors_table_is_read_and_checked() {
     let bad = Scenario::parse(&text("sigma = 1\n"), false, Path::new("mc.toml"));
     assert!(bad.is_err());
 }
+
+/// A phase target adds the mean-longitude error as a sixth column: with zero sigmas, the plan's.
+#[test]
+fn a_phase_target_adds_the_phase_column() {
+    let text = include_str!("../../../examples/scenarios/geo-relocation.toml")
+        .replace("dlambda_deg = 10.0", "dlambda_deg = 1.0")
+        .replace("revolutions = 10", "revolutions = 3")
+        .replace("strategy = \"shooting\"", "strategy = \"feedback\"");
+    let mut s = Scenario::parse(&text, false, Path::new("relocation.toml")).unwrap();
+    let plan = s.plan().unwrap();
+    let runs = s.monte_carlo(42, 2, 2, &|_| ());
+    assert_eq!(runs.columns, 6);
+    assert_eq!(runs.names().last(), Some(&"error lambda (rad)"));
+    assert_eq!(&runs.final_error[..5], &plan.final_error_nonsingular());
+    assert_eq!(
+        runs.final_error[5],
+        plan.final_phase_error().unwrap().unwrap()
+    );
+    assert_eq!(runs.summary().len(), 7);
+    // Dispersed, every column is filled and the phase error is of the order of the feedback's.
+    s.errors = Errors {
+        sigmas: issue_sigmas(),
+        seed: 42,
+    };
+    let runs = s.monte_carlo(42, 4, 2, &|_| ());
+    assert_eq!(runs.final_error.len(), 4 * 6);
+    assert!(runs.final_error.iter().all(|x| x.is_finite()));
+    assert!(
+        runs.final_error
+            .chunks(6)
+            .all(|row| row[5] != 0.0 && row[5].abs() < 1e-2)
+    );
+    // Without a phase target, five columns, as before.
+    assert_eq!(
+        example3(1, issue_sigmas())
+            .monte_carlo_chunk(42, 0, 1)
+            .columns,
+        5
+    );
+}

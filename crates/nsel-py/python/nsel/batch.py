@@ -33,7 +33,7 @@ if TYPE_CHECKING:
 __all__ = ["MonteCarloResult", "monte_carlo", "plan_many"]
 
 #: Names of the final nonsingular errors, with units.
-ERROR_NAMES = ("a (m)", "xi", "eta", "zeta", "psi")
+ERROR_NAMES = ("a (m)", "xi", "eta", "zeta", "psi", "lambda (rad)")
 
 _Chunk = tuple[
     npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.bool_], list[str]
@@ -64,7 +64,8 @@ class MonteCarloResult:
 
     #: Total commanded velocity change of each run, (runs,) [m/s].
     total_dv: npt.NDArray[np.float64]
-    #: Final errors achieved - target (a [m], xi, eta, zeta, psi), (runs, 5).
+    #: Final errors achieved - target (a [m], xi, eta, zeta, psi), (runs, 5); with a phase
+    #: target also the mean longitude [rad] at the end of the horizon, (runs, 6).
     final_error_nonsingular: npt.NDArray[np.float64]
     #: Whether each run ended within the scenario's tolerance, (runs,).
     converged: npt.NDArray[np.bool_]
@@ -94,7 +95,7 @@ class MonteCarloResult:
             "converged": int(np.count_nonzero(self.converged)),
             "total_dv": _statistics(self.total_dv[ok]),
         }
-        for k, name in enumerate(ERROR_NAMES):
+        for k, name in enumerate(ERROR_NAMES[: self.final_error_nonsingular.shape[1]]):
             key = "final_error_" + name.split(" ")[0]
             out[key] = _statistics(self.final_error_nonsingular[ok, k])
         return out
@@ -104,15 +105,18 @@ class MonteCarloResult:
         import matplotlib.pyplot as plt
 
         ok = self.error == ""
-        figure, axes = plt.subplots(2, 3, figsize=(12, 6.5), layout="constrained")
+        columns = self.final_error_nonsingular.shape[1]
+        figure, axes = plt.subplots(2, 3 if columns == 5 else 4, figsize=(12, 6.5), layout="constrained")
         panels = [("total dv (m/s)", self.total_dv[ok])] + [
             (f"final error {name}", self.final_error_nonsingular[ok, k])
-            for k, name in enumerate(ERROR_NAMES)
+            for k, name in enumerate(ERROR_NAMES[:columns])
         ]
         for ax, (title, values) in zip(axes.flat, panels):
             ax.hist(values, bins=bins, color="tab:blue")
             ax.set_xlabel(title)
             ax.set_ylabel("runs")
+        for ax in axes.flat[len(panels) :]:
+            ax.set_visible(False)
         figure.suptitle(f"Monte Carlo: {self.runs} runs, {self.failures} failed, seed {self.seed}")
         return figure
 
