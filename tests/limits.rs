@@ -203,6 +203,11 @@ fn example2_under_a_half_metre_per_second_cap_is_infeasible_and_converges_above_
         limits: cap(0.5),
         ..base
     };
+    // One orbit needs 1.66 m/s; the three revolutions planned as one problem need about a third.
+    let (b, de, _) = first_orbit(2);
+    let one_orbit = min_feasible_cap(&b, de.as_slice(), Axes::RTN)
+        .unwrap()
+        .value();
     let e = plan(&initial, &target, &tight).unwrap_err();
     let Error::Limited {
         limit: "max_dv_per_burn_m_s",
@@ -213,24 +218,48 @@ fn example2_under_a_half_metre_per_second_cap_is_infeasible_and_converges_above_
     else {
         panic!("{e}");
     };
+    assert!(
+        (min * 3.0 - one_orbit).abs() <= 0.01 * one_orbit,
+        "{min} vs {one_orbit}"
+    );
     let message = e.to_string();
     assert!(
-        message.contains("smallest feasible cap") && message.contains("revolutions"),
+        message.contains("smallest feasible cap")
+            && message.contains("3 revolutions planned as one problem"),
         "{message}"
     );
     println!("{message}");
+    // Above the horizon's smallest cap the change is spread over the three revolutions. Shooting
+    // lands on the target; feedback keeps the last revolution's linear-model residual (its share
+    // of the change is a third, so is its residual: hundreds of metres in a).
     for strategy in [Strategy::Feedback, Strategy::Shooting] {
         let config = PlanConfig {
             limits: cap(min * 1.01),
             ..base.with_strategy(strategy)
         };
         let p = plan(&initial, &target, &config).unwrap();
-        assert!(p.converged(), "{strategy:?}");
         for r in &p.revolutions {
             assert!(config.limits.violation(&r.solution.dv, &[true; 12]) <= 1e-9);
             assert!(r.solution.relative_gap() <= 1e-8);
         }
-        println!("{strategy:?}: {} m/s", p.total_dv());
+        match strategy {
+            Strategy::Shooting => assert!(p.converged()),
+            _ => assert!(p.final_error_nonsingular()[0].abs() < 1e3),
+        }
+        println!("{strategy:?}, spread: {} m/s", p.total_dv());
+    }
+    // Above the one-orbit cap, the revolutions are planned one at a time, and both converge.
+    for strategy in [Strategy::Feedback, Strategy::Shooting] {
+        let config = PlanConfig {
+            limits: cap(one_orbit * 1.01),
+            ..base.with_strategy(strategy)
+        };
+        let p = plan(&initial, &target, &config).unwrap();
+        assert!(p.converged(), "{strategy:?}");
+        for r in &p.revolutions {
+            assert!(config.limits.violation(&r.solution.dv, &[true; 12]) <= 1e-9);
+        }
+        println!("{strategy:?}, one orbit at a time: {} m/s", p.total_dv());
     }
 }
 
@@ -302,4 +331,74 @@ fn one_axis_per_axis_caps_and_empty_windows() {
             .contains("max_dv_per_burn_m_s")
     );
     assert!(Axes::parse("tx").is_err() && Axes::parse("").is_err() && Axes::parse("tt").is_err());
+}
+
+/// When the limits make one orbit infeasible, the remaining revolutions are planned as one
+/// problem, which spreads the change over them: Example 3 under all three limits (infeasible in
+/// one orbit, smallest cap 0.91 m/s) is planned over its three revolutions, on both back ends,
+/// every burn within the limits, and shooting lands on the target. With one revolution it stays
+/// infeasible, and the message says to spread the change.
+#[test]
+fn a_horizon_spreads_what_one_orbit_cannot_make() {
+    let s = paper_example(3).unwrap();
+    let initial = nsel::CartesianState::from_classical(&s.initial, MU).unwrap();
+    let target = s.target_elements().unwrap();
+    let limits = Limits {
+        max_dv_per_burn: Some(0.5),
+        ..Limits {
+            windows: window_0_180().windows,
+            ..axes_tn()
+        }
+    };
+    let base = PlanConfig {
+        limits,
+        ..PlanConfig::new(s.burn_spacing, s.revolutions)
+    };
+    let mut totals = Vec::new();
+    for strategy in [Strategy::Feedback, Strategy::Shooting] {
+        for kind in [SolverKind::Structured, SolverKind::Clarabel] {
+            let config = base.with_strategy(strategy).with_solver(kind);
+            let p = plan(&initial, &target, &config).unwrap();
+            assert_eq!(p.revolutions.len(), 3);
+            for r in &p.revolutions {
+                let lon: Vec<f64> = p
+                    .burns
+                    .iter()
+                    .filter(|b| b.revolution == r.revolution)
+                    .map(|b| b.longitude)
+                    .collect();
+                let open = limits.open_slots(&lon);
+                assert!(
+                    limits.violation(&r.solution.dv, &open) <= 1e-9,
+                    "{strategy:?}"
+                );
+                assert!(r.solution.relative_gap() <= 1e-8, "{strategy:?} {kind}");
+            }
+            if strategy == Strategy::Shooting {
+                assert!(p.converged(), "{kind}");
+            }
+            totals.push(p.total_dv());
+        }
+    }
+    // Both back ends agree, per strategy; spreading costs more than the unlimited 16.83 m/s.
+    for pair in totals.chunks(2) {
+        assert!((pair[0] - pair[1]).abs() <= 1e-8 * pair[0], "{totals:?}");
+        assert!(pair[0] > 18.0 && pair[0] < 20.0, "{totals:?}");
+    }
+    let one = PlanConfig {
+        revolutions: 1,
+        ..base
+    };
+    let e = plan(&initial, &target, &one).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            Error::Limited {
+                revolutions: Some(1),
+                ..
+            }
+        ),
+        "{e}"
+    );
+    assert!(e.to_string().contains("spread the change"), "{e}");
 }

@@ -800,7 +800,11 @@ fn plan_under_a_cap_below_the_smallest_feasible_one_exits_1_naming_it() {
     assert_eq!(out.status.code(), Some(1));
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(
-        err.contains("max_dv_per_burn_m_s") && err.contains("smallest feasible cap is 1.66"),
+        // Example 2's three revolutions, planned as one problem when one orbit cannot make the
+        // change (which needs 1.66 m/s): a third of it.
+        err.contains("max_dv_per_burn_m_s")
+            && err.contains("smallest feasible cap is 0.554")
+            && err.contains("3 revolutions planned as one problem"),
         "{err}"
     );
     // Above it the plan is made, and the table states the limit and the burns at the cap.

@@ -164,7 +164,9 @@ pub enum Error {
         /// The smallest feasible per-burn cap under the other limits, m/s (certified to within
         /// the solver tolerance by [`crate::plan::limits::min_feasible_cap`]), for a cap.
         min_feasible_cap_m_s: Option<f64>,
-        /// The revolutions of the plan's horizon, for the hint on spreading the change.
+        /// The revolutions of the problem found infeasible: 1 for one orbit, more for a horizon
+        /// planned as one problem (a phase target, or limits under which one orbit cannot make
+        /// the change), for the hint on spreading the change.
         revolutions: Option<usize>,
         /// What shows it.
         evidence: LimitEvidence,
@@ -267,7 +269,7 @@ pub enum Error {
 }
 
 impl Error {
-    /// The error with the plan's horizon (its revolutions) filled in, for the hint of a
+    /// The error with the revolutions of the infeasible problem filled in, for the hint of a
     /// [`Error::Limited`] cap; any other error is returned as it is.
     pub fn with_horizon(self, horizon: usize) -> Self {
         match self {
@@ -328,29 +330,18 @@ impl fmt::Display for LimitEvidence {
     }
 }
 
-/// Whether spreading the change over the horizon's revolutions could help a binding cap: each
-/// orbit then needs about 1/revolutions of the change, so about 1/revolutions of the one-orbit
-/// smallest cap.
+/// What to do about a binding cap: after one orbit, spread the change over more revolutions
+/// (each then needs about 1/revolutions of it); after a horizon planned as one problem (which
+/// already spreads it), raise the cap or plan more revolutions.
 fn horizon_hint(
     cap: Option<f64>,
     min: Option<f64>,
     revolutions: Option<usize>,
 ) -> alloc::string::String {
     match (cap, min, revolutions) {
-        (Some(u), Some(m), Some(r)) if r > 1 => {
-            let spread = m / r as f64;
-            if spread <= u {
-                alloc::format!(
-                    "; spread over the {r} revolutions of the horizon, each orbit would need about {} m/s, within the cap: a whole-horizon plan could help (not yet available: the revolutions are planned one at a time)",
-                    Num(spread)
-                )
-            } else {
-                alloc::format!(
-                    "; even spread over the {r} revolutions each orbit would need about {} m/s, above the cap: raise the cap or plan more revolutions",
-                    Num(spread)
-                )
-            }
-        }
+        (Some(_), Some(_), Some(r)) if r > 1 => alloc::format!(
+            " (for the {r} revolutions planned as one problem, which spreads the change over them): raise the cap or plan more revolutions"
+        ),
         (Some(_), Some(_), _) => alloc::string::String::from(
             "; raise the cap, or spread the change over more revolutions (about the smallest cap / revolutions per orbit)",
         ),

@@ -1,11 +1,15 @@
-//! Plans with a phase target: one SOCP over the whole horizon (every revolution's burns, coupled by
-//! the phase row of [`crate::plan::control::phase`]), flown through the same [`Dynamics`] seam.
+//! One SOCP over the whole remaining horizon (every revolution's burns), flown through the same
+//! [`Dynamics`] seam, in two cases:
+//! * a phase target: the revolutions are coupled by the phase row of
+//!   [`crate::plan::control::phase`] (six rows);
+//! * operational limits under which one orbit cannot make the change: one problem over the
+//!   remaining revolutions spreads it over them (five rows; see [`crate::plan::plan_with`]).
 //!
 //! * [`Strategy::Feedback`] re-plans at the start of each revolution over the remaining horizon
 //!   (receding horizon) and flies that revolution's burns only.
-//! * [`Strategy::Shooting`] iterates the six-element command over the whole horizon, flying every
-//!   revolution each time, until the end of the horizon matches the target's five elements and its
-//!   mean longitude there.
+//! * [`Strategy::Shooting`] iterates the command over the whole horizon, flying every revolution
+//!   each time, until the end of the horizon matches the target's five elements (and, with a
+//!   phase target, its mean longitude there).
 //!
 //! Each revolution's report carries the solve that planned it, restricted to its own burns: cost
 //! is theirs, and the lower bound is the horizon's certified bound less the cost of the horizon's
@@ -15,7 +19,7 @@
 use alloc::vec::Vec;
 use core::ops::ControlFlow;
 
-use nalgebra::{SVector, Vector6};
+use nalgebra::{SVector, Vector5};
 
 use crate::kepler::mean_longitude;
 use crate::math::wrap_pi;
@@ -31,49 +35,57 @@ use crate::plan::problem::ImpulseSolution;
 use crate::plan::target::TargetElements;
 use crate::{Error, Result};
 
-/// target - achieved over the six controlled elements at `end`: (a, xi, eta, zeta, psi), then the
-/// negated phase error (target minus achieved mean longitude at `end.t`, wrapped to (-pi, pi]).
-fn residual6(target: &TargetElements, l0: f64, end: &Waypoint, mu: f64) -> Result<Vector6<f64>> {
-    let achieved = unwrapped_elements(end, mu)?;
-    let five = target.error_from(&achieved);
-    let l_target = l0 + target.elements().mean_motion(mu) * end.t;
-    let phase = wrap_pi(l_target - mean_longitude(&achieved)?);
-    Ok(Vector6::new(
-        five[0], five[1], five[2], five[3], five[4], phase,
-    ))
+/// The M rows of a horizon problem: the five elements, then (M = 6) the phase.
+fn rows<const M: usize>(five: &Vector5<f64>, phase: f64) -> SVector<f64, M> {
+    SVector::from_fn(|i, _| if i < PHASE_ROW { five[i] } else { phase })
 }
 
-/// Flies `config.revolutions` revolutions towards `target`, whose phase is `l0` (its mean
-/// longitude at t = 0, rad), appending the burns and one report per revolution; `observer` is
-/// called after each revolution is reported.
+/// target - achieved at `end` over the horizon's rows: (a, xi, eta, zeta, psi), then with a phase
+/// target (`l0`, its mean longitude at t = 0) the negated phase error (target minus achieved mean
+/// longitude at `end.t`, wrapped to (-pi, pi]).
+fn residual<const M: usize>(
+    target: &TargetElements,
+    l0: Option<f64>,
+    end: &Waypoint,
+    mu: f64,
+) -> Result<SVector<f64, M>> {
+    let achieved = unwrapped_elements(end, mu)?;
+    let phase = match l0 {
+        Some(l0) => {
+            let l_target = l0 + target.elements().mean_motion(mu) * end.t;
+            wrap_pi(l_target - mean_longitude(&achieved)?)
+        }
+        None => 0.0,
+    };
+    Ok(rows(&target.error_from(&achieved), phase))
+}
+
+/// Flies the revolutions from `revolutions.len()` to `config.revolutions` towards `target` as one
+/// horizon, appending the burns and one report per revolution; `observer` is called after each
+/// revolution is reported. With `M = 6`, `l0` is the target's phase (its mean longitude at
+/// t = 0, rad); with `M = 5` the phase is free and `l0` is `None`.
 ///
 /// # Errors
 /// As [`crate::plan::plan_with`].
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn fly_horizon(
+pub(crate) fn fly_horizon<const M: usize>(
     here: &mut Waypoint,
     burns: &mut Vec<Burn>,
     revolutions: &mut Vec<RevolutionReport>,
     target: &TargetElements,
-    l0: f64,
+    l0: Option<f64>,
     config: &PlanConfig,
     dynamics: &dyn Dynamics,
     observer: &mut dyn FnMut(&RevolutionReport) -> ControlFlow<()>,
 ) -> Result<()> {
+    debug_assert_eq!(M, PHASE_ROW + usize::from(l0.is_some()));
     if config.burn_locations == BurnLocations::Free {
         return Err(Error::Unsupported {
             what: "free burn locations with a phase target (use the grid)",
         });
     }
     let mu = config.mu;
-    let five = config.tolerance.rows();
-    let negligible = SVector::<f64, 6>::from_fn(|i, _| {
-        if i < PHASE_ROW {
-            five[i]
-        } else {
-            config.tolerance.elements
-        }
-    });
+    let negligible = rows::<M>(&config.tolerance.rows(), config.tolerance.elements);
     let mut leg = Vec::new();
     // The waypoint at the end of each revolution of the leg flown last.
     let mut ends: Vec<Waypoint> = Vec::new();
@@ -96,12 +108,13 @@ pub(crate) fn fly_horizon(
         let start = unwrapped_elements(&estimate, mu)?;
         let horizon = horizon_matrix(&start, config.burn_spacing, remaining, mu)?;
         let per_orbit = horizon.longitudes.len() / remaining;
-        let mut commanded = Vector6::zeros();
-        commanded
-            .fixed_rows_mut::<5>(0)
-            .copy_from(&target.error_from(&start));
-        let l_target = l0 + target.elements().mean_motion(mu) * (here.t + horizon.duration());
-        commanded[PHASE_ROW] = wrap_pi(l_target - horizon.free_mean_longitude);
+        let phase = l0.map_or(0.0, |l0| {
+            let l_target = l0 + target.elements().mean_motion(mu) * (here.t + horizon.duration());
+            wrap_pi(l_target - horizon.free_mean_longitude)
+        });
+        let commanded = rows::<M>(&target.error_from(&start), phase);
+        // Without a phase target, the phase row is dropped.
+        let b = horizon.b.rows(0, M).into_owned();
         // Flies the first `flown` revolutions of the horizon from `from`, keeping each one's end.
         let fly_leg = |from: &Waypoint,
                        dv: &[[f64; 3]],
@@ -131,14 +144,14 @@ pub(crate) fn fly_horizon(
         };
         let mut placed = GridPlacement::new(
             config,
-            &horizon.b,
+            &b,
             horizon.longitudes.clone(),
             &commanded,
             negligible,
         )?;
         let shot = shoot(&mut placed, commanded, config, target.a(), |_, dv| {
             let end = fly_leg(&from, dv, predicting, &mut leg, &mut ends)?;
-            Ok((end, residual6(target, l0, &end, mu)?))
+            Ok((end, residual::<M>(target, l0, &end, mu)?))
         })?;
         let end = if predicting {
             fly_leg(here, &shot.solution.dv, false, &mut leg, &mut ends)?

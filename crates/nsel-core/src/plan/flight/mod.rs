@@ -112,26 +112,44 @@ pub fn plan_with(
     let mut leg = Vec::with_capacity(per_orbit);
     let mut revolutions = Vec::with_capacity(config.revolutions);
     if let Some(l0) = target.mean_longitude() {
-        horizon::fly_horizon(
+        horizon::fly_horizon::<6>(
             &mut here,
             &mut burns,
             &mut revolutions,
             target,
-            l0,
+            Some(l0),
             config,
             dynamics,
             observer,
         )
         .map_err(|e| e.with_horizon(config.revolutions))?;
     }
-    for revolution in revolutions.len()..config.revolutions {
-        let report = correction_orbit(&mut here, &mut leg, revolution, target, config, dynamics)
-            .map_err(|e| e.with_horizon(config.revolutions))?;
-        burns.append(&mut leg);
-        if observer(&report).is_break() {
-            return Err(Error::Interrupted { revolution });
+    while revolutions.len() < config.revolutions {
+        let revolution = revolutions.len();
+        let remaining = config.revolutions - revolution;
+        match correction_orbit(&mut here, &mut leg, revolution, target, config, dynamics) {
+            Ok(report) => {
+                burns.append(&mut leg);
+                if observer(&report).is_break() {
+                    return Err(Error::Interrupted { revolution });
+                }
+                revolutions.push(report);
+            }
+            // The limits make this orbit infeasible: one problem over the remaining revolutions
+            // spreads the change over them (and is infeasible only if no spread can make it).
+            Err(Error::Limited { .. }) if remaining > 1 => horizon::fly_horizon::<5>(
+                &mut here,
+                &mut burns,
+                &mut revolutions,
+                target,
+                None,
+                config,
+                dynamics,
+                observer,
+            )
+            .map_err(|e| e.with_horizon(remaining))?,
+            Err(e) => return Err(e.with_horizon(1)),
         }
-        revolutions.push(report);
     }
     let final_elements = unwrapped_elements(&here, mu)?;
     Ok(Plan {

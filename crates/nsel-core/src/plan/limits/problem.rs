@@ -147,7 +147,13 @@ impl<const M: usize> LimitedProblem<M> {
                 if within {
                     free
                 } else {
-                    solve_capped(&self.problem, u)?
+                    // The barrier can stall on a large horizon with few burns at the cap
+                    // (a stage that does not centre within its Newton steps); Clarabel then
+                    // solves the same program, with the same capped certificate.
+                    match solve_capped(&self.problem, u) {
+                        Err(Error::Solver { .. }) => self.solve_clarabel(options)?,
+                        other => other?,
+                    }
                 }
             }
             _ => self.solve_clarabel(options)?,
@@ -266,12 +272,12 @@ impl<const M: usize> LimitedProblem<M> {
         }
     }
 
-    /// Per-axis caps need Clarabel.
+    /// Per-axis caps, and a capped problem that the barrier cannot centre, need Clarabel.
     #[cfg(not(feature = "clarabel"))]
     fn solve_clarabel(&self, _options: &SolverOptions) -> Result<ImpulseSolution> {
         Err(Error::SolverSetup {
             message: alloc::string::String::from(
-                "per-axis caps (axis_max_m_s) need the Clarabel back end (feature `clarabel`)",
+                "these limits need the Clarabel back end (feature `clarabel`): per-axis caps (axis_max_m_s), or a capped problem the structured barrier did not converge on",
             ),
         })
     }
