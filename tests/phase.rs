@@ -266,13 +266,14 @@ fn back_ends_agree_with_a_phase_target() {
                 "{dlambda_deg} deg {strategy:?}: {ta} vs {tb}"
             );
             // Each revolution carries the gap of the horizon solve that planned it (see
-            // `plan::flight` horizon docs), measured here against the plan's total. The structured
-            // solver certifies 1e-9; Clarabel, at its default tolerances (1e-10 on its own scaled
-            // gap), certifies 1e-8 (2.3e-9 on the third horizon of the +10 deg feedback plan).
-            for (p, total, bound) in [(&a, ta, 1e-9), (&b, tb, 1e-8)] {
+            // `plan::flight` horizon docs), measured here against the plan's total. Both back ends
+            // certify 1e-9 (Clarabel re-solves tighter when its first stop certifies less: 2.3e-9
+            // on the third horizon of the +10 deg feedback plan at its first stop).
+            for p in [&a, &b] {
+                let total = p.total_dv();
                 for r in &p.revolutions {
                     assert!(
-                        r.solution.gap() <= bound * total,
+                        r.solution.gap() <= 1e-9 * total,
                         "{dlambda_deg} deg {strategy:?} rev {}: gap {:e} of {total}",
                         r.revolution,
                         r.solution.gap()

@@ -58,6 +58,9 @@ fn map_status(s: ClarabelStatus) -> SolverStatus {
 /// accepted (see [`solve_clarabel`]).
 pub const ALMOST_SOLVED_ACCEPT: f64 = 1e-8;
 
+/// The relative gap a solve should certify; a `Solved` status above it is re-solved once tighter.
+const CERTIFIED_GAP: f64 = 1e-9;
+
 /// Solves the impulse problem with Clarabel.
 ///
 /// Clarabel ends a few ill-conditioned solves (orbits of large a with many burns) as
@@ -103,6 +106,35 @@ pub(crate) fn solve_program<const M: usize>(
     program: &ConicProgram,
     options: &ClarabelOptions,
     primal: impl Fn(&[f64]) -> Vec<f64>,
+) -> Result<(ImpulseSolution, SVector<f64, M>, Vec<f64>)> {
+    let solved = solve_once(problem, program, options, &primal)?;
+    // Clarabel stops on its own scaled gap; nsel's certificate, recomputed from its dual, can
+    // come out a little looser (2.3e-9 relative on a phase horizon). One re-solve with refinement
+    // and a hundredfold tighter gap brings it to CERTIFIED_GAP; the better certified one is kept.
+    if solved.0.status == SolverStatus::Solved
+        && solved.0.relative_gap() > CERTIFIED_GAP
+        && !options.iterative_refinement
+    {
+        let tighter = ClarabelOptions {
+            iterative_refinement: true,
+            tol_gap: options.tol_gap * 1e-2,
+            ..*options
+        };
+        if let Ok(again) = solve_once(problem, program, &tighter, &primal)
+            && again.0.relative_gap() < solved.0.relative_gap()
+        {
+            return Ok(again);
+        }
+    }
+    Ok(solved)
+}
+
+/// One Clarabel solve of [`solve_program`], with its retry of an `AlmostSolved` status.
+fn solve_once<const M: usize>(
+    problem: &ImpulseProblem<M>,
+    program: &ConicProgram,
+    options: &ClarabelOptions,
+    primal: &dyn Fn(&[f64]) -> Vec<f64>,
 ) -> Result<(ImpulseSolution, SVector<f64, M>, Vec<f64>)> {
     let mut outcome = solve_conic(program, options)?;
     if outcome.2 == ClarabelStatus::AlmostSolved && !options.iterative_refinement {
