@@ -45,3 +45,10 @@ pub mod time;
 pub use error::{Error, Result};
 pub use nalgebra;
 pub use nsel_core;
+
+/// `x` wrapped to (-pi, pi].
+pub(crate) fn wrap_pi(x: f64) -> f64 {
+    use core::f64::consts::{PI, TAU};
+    let y = (x + PI).rem_euclid(TAU) - PI;
+    if y == -PI { PI } else { y }
+}

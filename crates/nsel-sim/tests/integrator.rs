@@ -85,3 +85,31 @@ fn invalid_settings_are_rejected() {
     let mut s = Dop853::new(&Oscillator, 0.0, Vector2::new(1.0, 0.0), settings(1e-9)).unwrap();
     assert!(s.step(0.0).is_err());
 }
+
+#[test]
+fn a_given_first_step_is_taken_and_checked() {
+    let t_end = 20.0 * std::f64::consts::PI + 0.3;
+    let start = |h0| {
+        Dop853::with_first_step(
+            &Oscillator,
+            0.0,
+            Vector2::new(1.0, 0.0),
+            settings(1e-12),
+            h0,
+        )
+    };
+    let mut s = start(0.01).unwrap();
+    assert_eq!(s.step(t_end).unwrap().h, 0.01);
+    while s.t() < t_end {
+        s.step(t_end).unwrap();
+    }
+    let err = (s.y() - Vector2::new(t_end.cos(), -t_end.sin())).norm();
+    assert!(err < 1e-10, "global error {err:e}");
+    // A first step far too large is capped at h_max (10), then rejected and shrunk like any other.
+    let mut big = start(1e3).unwrap();
+    let h = big.step(t_end).unwrap().h;
+    assert!(h < 2.0 && big.steps() > 1, "{h}");
+    for h0 in [0.0, -1.0, f64::NAN] {
+        assert!(start(h0).is_err());
+    }
+}

@@ -63,6 +63,19 @@ fn steps_tile_the_coast_exactly() {
 }
 
 #[test]
+fn an_hour_long_coast_starts_on_the_orbits_time_scale() {
+    // The first step is rtol^(1/8) sqrt(r^3 / mu) (770 s at GEO), not Hairer's 0.1 s: the hour
+    // between two of a plan's candidate burns takes two steps, with the default tolerances.
+    let p = Perturbed::new(MU_EARTH, Settings::default(), EarthOrientation::default()).unwrap();
+    let mut c = Collect(Vec::new());
+    let s1 = p.coast(&geo_like(), T0, 3600.0, &mut c).unwrap();
+    assert!(c.0.len() <= 2, "{} steps", c.0.len());
+    assert!((c.0[0].1 - c.0[0].0 - 770.0).abs() < 10.0, "{:?}", c.0[0]);
+    let k = kepler::propagate_cartesian(&geo_like(), 3600.0, MU_EARTH).unwrap();
+    assert!((s1.r - k.r).norm() < 1e-3, "{} m", (s1.r - k.r).norm());
+}
+
+#[test]
 fn sampling_reads_the_dense_output() {
     let s0 = geo_like();
     let p = two_body();

@@ -38,6 +38,40 @@ impl<'a, O: Ode<N>, const N: usize> Dop853<'a, O, N> {
     /// # Errors
     /// Invalid settings, or a non-finite initial state.
     pub fn new(ode: &'a O, t0: f64, y0: SVector<f64, N>, settings: Settings) -> Result<Self> {
+        Self::start(ode, t0, y0, settings, None)
+    }
+
+    /// Starts an integration of `ode` from (`t0`, `y0`) with the first step `h0` (> 0, capped at
+    /// `h_max`) instead of Hairer's estimate: for a caller that knows the time scale of its
+    /// problem. The step control takes over from the first step (a step too large is rejected and
+    /// shrunk like any other).
+    ///
+    /// # Errors
+    /// As [`Dop853::new`], and [`Error::InvalidParameter`] unless `h0` is positive and finite.
+    pub fn with_first_step(
+        ode: &'a O,
+        t0: f64,
+        y0: SVector<f64, N>,
+        settings: Settings,
+        h0: f64,
+    ) -> Result<Self> {
+        if !(h0 > 0.0 && h0.is_finite()) {
+            return Err(Error::InvalidParameter {
+                name: "h0",
+                value: h0,
+                reason: "must be positive and finite",
+            });
+        }
+        Self::start(ode, t0, y0, settings, Some(h0))
+    }
+
+    fn start(
+        ode: &'a O,
+        t0: f64,
+        y0: SVector<f64, N>,
+        settings: Settings,
+        h0: Option<f64>,
+    ) -> Result<Self> {
         settings.validate()?;
         if !y0.iter().all(|x| x.is_finite()) {
             return Err(Error::NonFinite { t_s: t0 });
@@ -53,7 +87,7 @@ impl<'a, O: Ode<N>, const N: usize> Dop853<'a, O, N> {
             facold: 1e-4,
             steps: 0,
         };
-        s.h = s.initial_step();
+        s.h = h0.map_or_else(|| s.initial_step(), |h| h.min(settings.h_max));
         Ok(s)
     }
 

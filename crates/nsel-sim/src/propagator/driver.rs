@@ -81,16 +81,18 @@ fn finish(
     }))
 }
 
-/// Integrates `ode` from (0, `y0`) to at most `t_limit` (> 0, relative to `ode.t_ref`).
+/// Integrates `ode` from (0, `y0`) to at most `t_limit` (> 0, relative to `ode.t_ref`), with the
+/// first step `h0` (> 0).
 pub(super) fn run(
     ode: &Dynamics<'_>,
     y0: State,
     settings: Settings,
+    h0: f64,
     t_limit: f64,
     terminal: &mut dyn Terminal,
     handler: &mut dyn StepHandler,
 ) -> Result<End> {
-    let mut solver = Dop853::new(ode, 0.0, y0, settings)?;
+    let mut solver = Dop853::with_first_step(ode, 0.0, y0, settings, h0)?;
     let mut g_prev = Vec::new();
     let mut g_end = Vec::new();
     switching_values(ode.forces, ode.t_ref, &y0, &mut g_prev);

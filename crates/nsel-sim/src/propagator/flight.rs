@@ -4,8 +4,8 @@
 use nsel_core::CartesianState;
 use nsel_core::plan::Dynamics;
 
-use super::{NoHandler, Perturbed, StepHandler, wrap_pi};
-use crate::Error;
+use super::{NoHandler, Perturbed, StepHandler};
+use crate::{Error, wrap_pi};
 
 /// A [`Perturbed`] propagator with the epoch of the plan's start, flying a plan through the
 /// perturbed environment: plan time t (s since the start) is `t0_tt_j2000_s + t` in TT seconds

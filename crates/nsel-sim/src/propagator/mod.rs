@@ -1,7 +1,7 @@
 //! The perturbed propagator: force models, the central attraction added last, DOP853, events and
 //! step handlers.
 
-use core::f64::consts::{PI, TAU};
+use core::f64::consts::TAU;
 
 use nalgebra::{SVector, Vector3};
 use nsel_core::CartesianState;
@@ -13,7 +13,7 @@ use crate::events::find_crossing;
 use crate::forces::{ForceModel, Geopotential, GravityField, SolarRadiationPressure, ThirdBody};
 use crate::integrator::{DenseStep, Ode, Settings};
 use crate::interpolation::Evaluation;
-use crate::{Error, Result};
+use crate::{Error, Result, wrap_pi};
 
 mod driver;
 mod flight;
@@ -224,6 +224,17 @@ impl Perturbed {
         self.orientation.sub_satellite_point(t_tt_j2000_s, r)
     }
 
+    /// The first step of a coast from `state`, s: `rtol^(1/8) / omega`, with `omega =
+    /// sqrt(mu / r^3)` the local orbital rate, the step over which the Taylor terms of an
+    /// eighth-order method fall to the relative tolerance (770 s at GEO and rtol = 1e-10; the step
+    /// control settles near 3000 s there). Hairer's generic estimate, which does not know the
+    /// time scale, starts GEO coasts at about 0.1 s and needs six steps to grow out of it: most
+    /// of the cost of the hour-long coasts between a plan's candidate burns.
+    fn first_step(&self, state: &CartesianState) -> f64 {
+        let r = state.r.norm();
+        self.settings.rtol.powf(0.125) * (r * r * r / self.mu).sqrt()
+    }
+
     /// Coasts `state` from `t0_tt_j2000_s` for `dt_s` >= 0 seconds, stopping exactly at the end, and
     /// hands every step to `handler`. Returns the final state. Steps also end exactly on the
     /// switching functions of the force models (shadow entry and exit).
@@ -257,6 +268,7 @@ impl Perturbed {
             &ode,
             to_vector(state),
             self.settings,
+            self.first_step(state),
             dt_s,
             &mut Never,
             handler,
@@ -324,6 +336,7 @@ impl Perturbed {
             &ode,
             to_vector(state),
             settings,
+            self.first_step(state),
             self.max_coast_s,
             &mut event,
             handler,
@@ -397,10 +410,4 @@ impl Terminal for Longitude {
         self.wrapped = w_end;
         Ok(None)
     }
-}
-
-/// `x` wrapped to (-pi, pi].
-fn wrap_pi(x: f64) -> f64 {
-    let y = (x + PI).rem_euclid(TAU) - PI;
-    if y == -PI { PI } else { y }
 }
