@@ -74,3 +74,30 @@ fn non_convergence_is_a_typed_error() {
         other => panic!("{other:?}"),
     }
 }
+
+#[test]
+fn a_warm_start_from_a_converged_plan_reaches_the_target_in_one_flight() {
+    // Example 2, the coplanar transfer: five flights from a cold start.
+    use core::ops::ControlFlow;
+    use nsel::plan::{RevolutionReport, TwoBody, plan_with, plan_with_warm_start};
+    fn go(_: &RevolutionReport) -> ControlFlow<()> {
+        ControlFlow::Continue(())
+    }
+    let s = paper_example(2).unwrap();
+    let init = CartesianState::from_classical(&s.initial, MU).unwrap();
+    let target = s.target_elements().unwrap();
+    let cfg = PlanConfig::new(s.burn_spacing, 1).with_strategy(Strategy::Shooting);
+    let dynamics = TwoBody { mu: cfg.mu };
+    let cold = plan_with(&init, &target, &cfg, &dynamics, &mut go).unwrap();
+    // Zero is the cold start, bit for bit.
+    let zero = plan_with_warm_start(&init, &target, &cfg, &dynamics, [0.0; 5], &mut go).unwrap();
+    assert_eq!(zero.burns, cold.burns);
+    // The converged command minus the first error: what the orbit adds to the linear map.
+    let first_error = target.error_from(&init.to_nonsingular(MU).unwrap());
+    let learned = nalgebra::Vector5::from(cold.revolutions[0].commanded) - first_error;
+    let warm =
+        plan_with_warm_start(&init, &target, &cfg, &dynamics, learned.into(), &mut go).unwrap();
+    assert_eq!(cold.revolutions[0].shooting_iterations, 5);
+    assert_eq!(warm.revolutions[0].shooting_iterations, 1);
+    assert!((warm.total_dv() - cold.total_dv()).abs() <= 1e-9 * cold.total_dv());
+}

@@ -4,7 +4,7 @@
 //! the model agrees with Orekit; the bar here is 1 mm over 30 days.
 
 use nalgebra::Vector3;
-use nsel_sim::earth::{EarthOrientation, InterpolatedOrientation};
+use nsel_sim::earth::{EarthOrientation, InterpolatedOrientation, TrueOfDate};
 use nsel_sim::ephemeris::{Ephemeris, Interpolated, MoonMeeus, SunLowPrecision};
 use nsel_sim::interpolation::{Evaluation, PIECE_S};
 use nsel_sim::propagator::Perturbed;
@@ -104,6 +104,29 @@ fn interpolated_earth_orientation_matches_the_series() {
     assert_eq!(
         exact.eme2000_to_earth_fixed(T0),
         eo.eme2000_to_earth_fixed(T0)
+    );
+}
+
+#[test]
+fn interpolated_true_of_date_matches_the_series() {
+    let eo = EarthOrientation::new(0.2, 37.0).unwrap();
+    let fast = InterpolatedOrientation::new(eo, Evaluation::Interpolated);
+    let (mut matrix, mut sidereal): (f64, f64) = (0.0, 0.0);
+    for t in times() {
+        let ((m, gast), (m_ref, gast_ref)) = (
+            TrueOfDate::precession_nutation(&fast, t),
+            eo.precession_nutation(t),
+        );
+        matrix = matrix.max((m - m_ref).abs().max());
+        let d = (gast - gast_ref).rem_euclid(std::f64::consts::TAU);
+        sidereal = sidereal.max(d.min(std::f64::consts::TAU - d));
+    }
+    println!("max true-of-date interpolation error: matrix {matrix:.3e}, GAST {sidereal:.3e} rad");
+    assert!(matrix < 1e-14 && sidereal < 1e-12, "{matrix} {sidereal}");
+    let exact = InterpolatedOrientation::new(eo, Evaluation::Exact);
+    assert_eq!(
+        TrueOfDate::precession_nutation(&exact, T0),
+        eo.precession_nutation(T0)
     );
 }
 

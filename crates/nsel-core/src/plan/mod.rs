@@ -35,7 +35,7 @@ pub use control::{burn_count, burn_longitudes, control_block, control_matrix, co
 pub use flight::{
     Burn, BurnLocations, Dynamics, EARTH_RADIUS, ElementErrors, HistorySample, MAX_BURNS, Plan,
     PlanConfig, PrimerCheck, RevolutionReport, ShootingOptions, Strategy, TargetTolerance, TwoBody,
-    plan, plan_observed, plan_with,
+    plan, plan_observed, plan_with, plan_with_warm_start,
 };
 pub use free::{FreeOptions, FreeSolution, certify_continuum, solve_free};
 pub use limits::{Axes, LimitedProblem, Limits, MinCap, Windows, min_feasible_cap};

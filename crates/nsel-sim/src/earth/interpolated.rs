@@ -2,18 +2,21 @@
 
 use nalgebra::Matrix3;
 
-use super::{EarthOrientation, rotations};
+use super::{EarthOrientation, TrueOfDate, rotations};
 use crate::interpolation::{Evaluation, Interpolant};
+use crate::wrap_pi;
 
 /// [`EarthOrientation::eme2000_to_earth_fixed`] as `R3(ERA) M(t)`, with the Earth rotation angle
 /// exact (it is cheap and turns once a day) and the nine entries of the EME2000 -> CIRS matrix
 /// `M` ([`EarthOrientation::eme2000_to_cirs`]) evaluated as the [`Evaluation`] says: on one-day
 /// Chebyshev pieces (see [`crate::interpolation`]), or, when exact, the rotation of
-/// [`EarthOrientation::eme2000_to_earth_fixed`] itself.
+/// [`EarthOrientation::eme2000_to_earth_fixed`] itself. [`TrueOfDate`] likewise, on pieces of its
+/// own.
 #[derive(Debug, Clone)]
 pub struct InterpolatedOrientation {
     orientation: EarthOrientation,
     interpolant: Interpolant<9>,
+    true_of_date: Interpolant<10>,
 }
 
 impl InterpolatedOrientation {
@@ -22,6 +25,7 @@ impl InterpolatedOrientation {
         Self {
             orientation,
             interpolant: Interpolant::new(evaluation),
+            true_of_date: Interpolant::new(evaluation),
         }
     }
 
@@ -41,5 +45,25 @@ impl InterpolatedOrientation {
         });
         rotations::r3(self.orientation.earth_rotation_angle(t_tt_j2000_s))
             * Matrix3::from_column_slice(&m)
+    }
+}
+
+/// [`EarthOrientation::precession_nutation`] with the nine entries of the matrix and the
+/// equation of the origins `GAST - ERA` (IERS 2010 Eq 5.31: precession and nutation only, slow)
+/// on the cached pieces, and the Earth rotation angle exact; exact when the evaluation is.
+impl TrueOfDate for InterpolatedOrientation {
+    fn precession_nutation(&self, t_tt_j2000_s: f64) -> (Matrix3<f64>, f64) {
+        if self.true_of_date.evaluation() == Evaluation::Exact {
+            return self.orientation.precession_nutation(t_tt_j2000_s);
+        }
+        let c = self.true_of_date.eval(t_tt_j2000_s, |t| {
+            let (m, gast) = self.orientation.precession_nutation(t);
+            let origins = wrap_pi(gast - self.orientation.earth_rotation_angle(t));
+            core::array::from_fn(|i| if i < 9 { m[i] } else { origins })
+        });
+        (
+            Matrix3::from_column_slice(&c[..9]),
+            self.orientation.earth_rotation_angle(t_tt_j2000_s) + c[9],
+        )
     }
 }

@@ -60,6 +60,21 @@ impl Default for EarthOrientation {
     }
 }
 
+/// The matrix from EME2000 to the true equator and equinox of date and the Greenwich apparent
+/// sidereal time, as [`EarthOrientation::precession_nutation`] gives them: from the series at each
+/// call ([`EarthOrientation`]) or on cached pieces ([`InterpolatedOrientation`]).
+pub trait TrueOfDate {
+    /// The matrix `N P B^T` (EME2000 to true of date) and GAST (rad) at `t_tt_j2000_s` (s of TT
+    /// since J2000).
+    fn precession_nutation(&self, t_tt_j2000_s: f64) -> (Matrix3<f64>, f64);
+}
+
+impl TrueOfDate for EarthOrientation {
+    fn precession_nutation(&self, t_tt_j2000_s: f64) -> (Matrix3<f64>, f64) {
+        EarthOrientation::precession_nutation(self, t_tt_j2000_s)
+    }
+}
+
 /// Geocentric sub-satellite point.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SubSatellitePoint {

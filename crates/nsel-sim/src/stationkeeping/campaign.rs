@@ -3,7 +3,8 @@
 use core::f64::consts::TAU;
 use core::ops::ControlFlow;
 
-use nsel_core::plan::{Plan, PlanConfig, Strategy, plan_with};
+use nalgebra::Vector5;
+use nsel_core::plan::{Plan, PlanConfig, Strategy, plan_with_warm_start};
 use nsel_core::{CartesianState, FrameVector, Inertial};
 
 use super::mean::{LongitudeFit, Point, SIDEREAL_DAY_S, mean_elements};
@@ -13,7 +14,8 @@ use super::strategy::{
 };
 use super::{STANDARD_GRAVITY, StationSettings, with_mass};
 use crate::constants::MU_EARTH;
-use crate::earth::EarthOrientation;
+use crate::earth::{EarthOrientation, InterpolatedOrientation};
+use crate::interpolation::Evaluation;
 use crate::propagator::{ForceSelection, Perturbed, PerturbedFlight, Sample, Sampler};
 use crate::{Error, Result};
 
@@ -216,17 +218,23 @@ pub fn station_keep(
         points: Vec::new(),
         eccentricity_radius,
     };
+    // The points' true equator and GAST on cached one-day pieces (within 2e-15 rad of the
+    // series, `tests/interpolation.rs`), not the series at every sample.
+    let frames = InterpolatedOrientation::new(orientation, Evaluation::Interpolated);
     let cycles = settings.cycles();
     let mut state = *initial;
     let mut dv_so_far = 0.0;
     for (index, &(s0, s1)) in cycles.iter().enumerate() {
         let (t_start, t_end) = (t0_tt_j2000_s + s0, t0_tt_j2000_s + s1);
         let p = Perturbed::from_selection(&with_mass(selection, mass), orientation)?;
-        let free = predict(&p, &state, t_start, t_end, settings, &orientation)?;
+        let free = predict(&p, &state, t_start, t_end, settings, &frames)?;
         let flight = PerturbedFlight::new(p, t_start);
-        let plan_for = |target: &MeanTarget| -> Result<Plan> {
+        let here = state.to_nonsingular(mu)?;
+        // Both plans start shooting next to their answer (`plan_with_warm_start`): the command
+        // is the target minus the start plus what the orbit adds on its own.
+        let plan_for = |target: &MeanTarget, warm: [f64; 5]| -> Result<Plan> {
             let elements = osculating_target(&free, target, &orientation)?;
-            plan_with(&state, &elements, &config, &flight, &mut |_| {
+            plan_with_warm_start(&state, &elements, &config, &flight, warm, &mut |_| {
                 ControlFlow::Continue(())
             })
             .map_err(|source| Error::Planning {
@@ -236,7 +244,20 @@ pub fn station_keep(
         };
         // A first plan with the burns' longitude shift estimated, then the plan with the shift
         // its burns make (the shift moves little between the two: its lever is a day in 14).
-        let first = plan_for(&strategy.target(&free, t_end, mu, &orientation, None))?;
+        // The first one starts from the free drift over the orbit, the prediction's (its command
+        // is the change of mean elements, target minus the free drift's osculating elements).
+        let osc = &free.osculating;
+        let drift = [
+            here.a - osc.a,
+            here.xi - osc.xi,
+            here.eta - osc.eta,
+            here.zeta - osc.zeta,
+            here.psi - osc.psi,
+        ];
+        let first = plan_for(
+            &strategy.target(&free, t_end, mu, &orientation, None),
+            drift,
+        )?;
         let v = free.at_burns.a * start.mean_motion(mu);
         let burns: Vec<(f64, [f64; 3])> = first
             .burns
@@ -245,7 +266,11 @@ pub fn station_keep(
             .collect();
         let shift = longitude_shift(&burns, first.final_time, free.at_burns.a, v);
         let target = strategy.target(&free, t_end, mu, &orientation, Some(shift));
-        let plan = plan_for(&target)?;
+        // The second one from what the first one's converged command adds to its error: the
+        // drift over the orbit and the nonlinearity of nearly the same burns.
+        let learned =
+            Vector5::from(first.revolutions[0].commanded) - first.target.error_from(&here);
+        let plan = plan_for(&target, learned.into())?;
         let first_maneuver = campaign.maneuvers.len();
         for burn in plan.burns.iter().filter(|b| b.magnitude() > MIN_BURN_M_S) {
             let magnitude = burn.magnitude();
@@ -271,7 +296,7 @@ pub fn station_keep(
             t_end,
             &mut campaign,
             first_maneuver,
-            &orientation,
+            &frames,
         )?;
         let flown = &campaign.points[first_point..];
         let burns = &campaign.maneuvers[first_maneuver..];
@@ -310,7 +335,7 @@ fn predict(
     t_start: f64,
     t_end: f64,
     settings: &StationSettings,
-    orientation: &EarthOrientation,
+    frames: &InterpolatedOrientation,
 ) -> Result<FreeDrift> {
     let mu = MU_EARTH;
     let lambda = state.to_nonsingular(mu)?.lambda;
@@ -322,7 +347,7 @@ fn predict(
     let points = sampler
         .samples
         .iter()
-        .map(|s| Point::new(s, settings.longitude, mu, orientation))
+        .map(|s| Point::new(s, settings.longitude, mu, frames))
         .collect::<Result<Vec<_>>>()?;
     Ok(FreeDrift {
         longitude: LongitudeFit::new(&points)?,
@@ -341,7 +366,7 @@ fn execute(
     t_end: f64,
     campaign: &mut Campaign,
     first: usize,
-    orientation: &EarthOrientation,
+    frames: &InterpolatedOrientation,
 ) -> Result<CartesianState> {
     let step = campaign.settings.sample_step_s;
     let slot = campaign.settings.longitude;
@@ -374,9 +399,7 @@ fn execute(
             });
         }
         for s in &samples {
-            campaign
-                .points
-                .push(Point::new(s, slot, MU_EARTH, orientation)?);
+            campaign.points.push(Point::new(s, slot, MU_EARTH, frames)?);
         }
         campaign.segments.push(samples);
         let after = match dv {

@@ -14,9 +14,9 @@
 
 use nalgebra::{SMatrix, SVector, Vector3};
 
-use crate::earth::{EarthOrientation, rotations};
+use crate::earth::{TrueOfDate, rotations};
 use crate::propagator::Sample;
-use crate::{Error, Result};
+use crate::{Error, Result, wrap_pi};
 
 /// The sidereal day, s (IERS 2010 Table 1.1 rotation rate: 2 pi / 7.292115e-5 rad/s).
 pub const SIDEREAL_DAY_S: f64 = core::f64::consts::TAU / crate::earth::EARTH_ROTATION_RATE;
@@ -42,16 +42,14 @@ pub struct Point {
 }
 
 impl Point {
-    /// The point of the EME2000 state `sample` for the slot at east longitude `slot` (rad).
+    /// The point of the EME2000 state `sample` for the slot at east longitude `slot` (rad), with
+    /// the true equator and equinox of date and GAST from `orientation` (an
+    /// [`crate::earth::EarthOrientation`], or an [`crate::earth::InterpolatedOrientation`] for
+    /// many points).
     ///
     /// # Errors
     /// [`Error::InvalidParameter`] for a state that is not a bound orbit.
-    pub fn new(
-        sample: &Sample,
-        slot: f64,
-        mu: f64,
-        orientation: &EarthOrientation,
-    ) -> Result<Self> {
+    pub fn new(sample: &Sample, slot: f64, mu: f64, orientation: &impl TrueOfDate) -> Result<Self> {
         let t = sample.t_tt_j2000_s;
         let (r, v) = (sample.state.r, sample.state.v);
         let (to_true, gast) = orientation.precession_nutation(t);
@@ -216,13 +214,6 @@ impl LongitudeFit {
     pub fn rate_at(&self, t: f64) -> f64 {
         self.rate + self.acceleration * (t - self.t_ref)
     }
-}
-
-/// `x` wrapped to (-pi, pi].
-pub(crate) fn wrap_pi(x: f64) -> f64 {
-    use core::f64::consts::{PI, TAU};
-    let y = (x + PI).rem_euclid(TAU) - PI;
-    if y == -PI { PI } else { y }
 }
 
 #[cfg(test)]

@@ -97,6 +97,28 @@ pub fn plan_with(
     dynamics: &dyn Dynamics,
     observer: &mut dyn FnMut(&RevolutionReport) -> ControlFlow<()>,
 ) -> Result<Plan> {
+    plan_with_warm_start(initial, target, config, dynamics, [0.0; 5], observer)
+}
+
+/// As [`plan_with`], with the first correction orbit commanding `target - start + warm_start`
+/// (a \[m\], xi, eta, zeta, psi) at its first solve instead of `target - start`. For a plan from
+/// the state of an earlier one to a nearby target: the earlier plan's converged command minus its
+/// own first error ([`RevolutionReport::commanded`] minus [`TargetElements::error_from`] the
+/// start) is what the dynamics add over the orbit (the perturbations, the nonlinearity of the
+/// burns), so shooting starts next to its answer and needs fewer flights. The iteration and its
+/// stopping rule are those of [`plan_with`] (zero is [`plan_with`] exactly). The later orbits,
+/// and the horizon of a target with a mean longitude, start from their own error.
+///
+/// # Errors
+/// As [`plan_with`].
+pub fn plan_with_warm_start(
+    initial: &CartesianState,
+    target: &TargetElements,
+    config: &PlanConfig,
+    dynamics: &dyn Dynamics,
+    warm_start: [f64; 5],
+    observer: &mut dyn FnMut(&RevolutionReport) -> ControlFlow<()>,
+) -> Result<Plan> {
     config.validate()?;
     let mu = config.mu;
     let start = initial.to_nonsingular(mu)?;
@@ -125,8 +147,15 @@ pub fn plan_with(
         .map_err(|e| e.with_horizon(config.revolutions))?;
     }
     for revolution in revolutions.len()..config.revolutions {
-        let report = correction_orbit(&mut here, &mut leg, revolution, target, config, dynamics)
-            .map_err(|e| e.with_horizon(config.revolutions))?;
+        let warm = if revolution == 0 {
+            nalgebra::Vector5::from(warm_start)
+        } else {
+            nalgebra::Vector5::zeros()
+        };
+        let report = correction_orbit(
+            &mut here, &mut leg, revolution, target, config, dynamics, warm,
+        )
+        .map_err(|e| e.with_horizon(config.revolutions))?;
         burns.append(&mut leg);
         if observer(&report).is_break() {
             return Err(Error::Interrupted { revolution });
@@ -154,8 +183,8 @@ pub(crate) fn unwrapped_elements(here: &Waypoint, mu: f64) -> Result<crate::Nons
     Ok(osculating.with_lambda(here.longitude + wrap_pi(osculating.lambda - here.longitude)))
 }
 
-/// Plans one orbit from `here` with the configured strategy, flies it, leaves its burns in `leg`
-/// and moves `here` to the end of the orbit.
+/// Plans one orbit from `here` with the configured strategy, its first command `warm` off the
+/// error, flies it, leaves its burns in `leg` and moves `here` to the end of the orbit.
 fn correction_orbit(
     here: &mut Waypoint,
     leg: &mut Vec<Burn>,
@@ -163,6 +192,7 @@ fn correction_orbit(
     target: &TargetElements,
     config: &PlanConfig,
     dynamics: &dyn Dynamics,
+    warm: nalgebra::Vector5<f64>,
 ) -> Result<RevolutionReport> {
     let mu = config.mu;
     // The planner sees the estimate (the true state unless navigation errors are modelled).
@@ -176,7 +206,7 @@ fn correction_orbit(
     let predicting = config.strategy == Strategy::Shooting && !dynamics.executes_as_planned();
     let from = if predicting { &estimate } else { &*here };
     let start = unwrapped_elements(&estimate, mu)?;
-    let commanded = target.error_from(&start);
+    let commanded = target.error_from(&start) + warm;
     let mut placed = orbit_placement(config, &start, &commanded)?;
     let fly_orbit = |from: &Waypoint,
                      longitudes: &[f64],
