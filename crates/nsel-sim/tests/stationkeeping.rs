@@ -5,36 +5,20 @@
 use core::ops::ControlFlow;
 
 use nsel_sim::earth::EarthOrientation;
-use nsel_sim::propagator::{ForceSelection, Perturbed, Spacecraft};
+use nsel_sim::propagator::{ForceSelection, Perturbed};
 use nsel_sim::stationkeeping::mean::{Point, mean_elements};
 use nsel_sim::stationkeeping::{StationSettings, station_keep};
 
-/// 2027-01-01T00:00:00 UTC as TT seconds since J2000 (TAI - UTC = 37 s).
-const T0: f64 = 852_076_800.0 + 37.0 + 32.184;
-/// The geostationary radius, m.
-const A_GEO: f64 = 42_164_170.0;
-
-fn selection() -> ForceSelection {
-    ForceSelection {
-        gravity: Some((8, 8)),
-        sun: true,
-        moon: true,
-        srp: Some(Spacecraft {
-            mass_kg: 3000.0,
-            srp_area_m2: 30.0,
-            cr: 1.3,
-        }),
-    }
-}
+#[path = "../examples/common/station_case.rs"]
+mod station_case;
+use station_case::{A_GEO, T0, selection};
 
 #[test]
 fn three_cycles_at_19_2_east_hold_the_box_at_the_free_drift_cost() {
     let eo = EarthOrientation::default();
     let settings = StationSettings {
         duration_s: 42.0 * 86_400.0,
-        mass_kg: Some(3000.0),
-        isp_s: Some(290.0),
-        ..StationSettings::new(19.2)
+        ..station_case::settings(19.2)
     };
     let initial = eo.earth_fixed_equatorial_state(T0, settings.longitude, A_GEO);
     let mut seen = 0;
@@ -103,16 +87,12 @@ fn three_cycles_at_19_2_east_hold_the_box_at_the_free_drift_cost() {
     assert!((kg / (3000.0 * campaign.dv_total() / (290.0 * 9.806_65)) - 1.0).abs() < 0.01);
 }
 
-/// The acceptance year at one slot (run with `--ignored --nocapture`; about half a minute each in
-/// the test profile): the campaign, the free drift of the same start over the year (full model)
+/// The acceptance year at one slot (run with `--release ... --ignored --nocapture`; about 2 s each
+/// in release, 5 s in the test profile; `examples/station_year.rs` times it): the campaign, the free drift of the same start over the year (full model)
 /// and the geopotential-only longitude acceleration at the slot.
 fn year_at(longitude_deg: f64) {
     let eo = EarthOrientation::default();
-    let settings = StationSettings {
-        mass_kg: Some(3000.0),
-        isp_s: Some(290.0),
-        ..StationSettings::new(longitude_deg)
-    };
+    let settings = station_case::settings(longitude_deg);
     let initial = eo.earth_fixed_equatorial_state(T0, settings.longitude, A_GEO);
     let clock = std::time::Instant::now();
     let campaign = station_keep(&initial, T0, &selection(), eo, &settings, &mut |_| {
@@ -178,19 +158,19 @@ fn year_at(longitude_deg: f64) {
 }
 
 #[test]
-#[ignore = "a year of station keeping: about a minute"]
+#[ignore = "a year of station keeping: seconds in release"]
 fn year_at_19_2_east() {
     year_at(19.2);
 }
 
 #[test]
-#[ignore = "a year of station keeping: about a minute"]
+#[ignore = "a year of station keeping: seconds in release"]
 fn year_at_75_east() {
     year_at(75.0);
 }
 
 #[test]
-#[ignore = "a year of station keeping: about a minute"]
+#[ignore = "a year of station keeping: seconds in release"]
 fn year_at_30_east() {
     year_at(30.0);
 }
