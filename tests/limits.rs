@@ -1,16 +1,19 @@
 //! Operational limits (issue #15): the per-burn cap, allowed axes, per-axis caps and burn windows,
 //! on both back ends, with their certificates; infeasibility under the limits with a dual ray and
-//! the smallest feasible cap; the limits in the feedback and shooting loops.
+//! the smallest feasible cap; the limits in the feedback and shooting loops; time windows at the
+//! flown burn times, over correction orbits and a phase horizon.
 mod common;
 
 use common::*;
 use nalgebra::{DMatrix, Vector5};
+use nsel::kepler::mean_longitude;
 use nsel::plan::examples::paper_example;
-use nsel::plan::limits::{Axes, LimitedProblem, Limits, Windows, min_feasible_cap};
+use nsel::plan::limits::{Axes, LimitedProblem, Limits, TimeWindows, Windows, min_feasible_cap};
 use nsel::plan::{
-    ImpulseProblem, ImpulseSolution, PlanConfig, SolverKind, SolverOptions, Strategy,
-    burn_longitudes, control_matrix, plan, solve,
+    BurnLocations, ImpulseProblem, ImpulseSolution, Plan, PlanConfig, SolverKind, SolverOptions,
+    Strategy, TargetElements, burn_longitudes, burn_times, control_matrix, plan, solve,
 };
+use nsel::{CartesianState, ClassicalElements};
 use nsel::{Error, LimitEvidence};
 
 /// Example `k`'s first orbit: B, de and the burn longitudes.
@@ -25,9 +28,9 @@ fn first_orbit(k: u32) -> (DMatrix<f64>, Vector5<f64>, Vec<f64>) {
 
 fn limited(limits: &Limits, k: u32) -> (LimitedProblem, DMatrix<f64>, Vector5<f64>, Vec<bool>) {
     let (b, de, longitudes) = first_orbit(k);
-    let open = limits.open_slots(&longitudes);
+    let open = limits.open_slots(&longitudes, &vec![0.0; longitudes.len()]);
     let p = LimitedProblem::new(&b, &de, &Vector5::zeros(), limits, Some(&open)).unwrap();
-    (p, b, de, open)
+    (p, b, de, open.mask())
 }
 
 fn solve_with(p: &LimitedProblem, kind: SolverKind) -> nsel::Result<ImpulseSolution> {
@@ -238,7 +241,7 @@ fn example2_under_a_half_metre_per_second_cap_is_infeasible_and_converges_above_
 fn no_limits_give_the_unlimited_solution_bit_for_bit() {
     for k in 1..=3 {
         let (b, de, longitudes) = first_orbit(k);
-        let open = Limits::NONE.open_slots(&longitudes);
+        let open = Limits::NONE.open_slots(&longitudes, &vec![0.0; longitudes.len()]);
         let limited =
             LimitedProblem::new(&b, &de, &Vector5::zeros(), &Limits::NONE, Some(&open)).unwrap();
         let plain = ImpulseProblem::new(&b, &de).unwrap();
@@ -302,4 +305,179 @@ fn one_axis_per_axis_caps_and_empty_windows() {
             .contains("max_dv_per_burn_m_s")
     );
     assert!(Axes::parse("tx").is_err() && Axes::parse("").is_err() && Axes::parse("tt").is_err());
+}
+
+fn time_windows(spans_s: &[[f64; 2]]) -> Limits {
+    Limits {
+        time_windows: TimeWindows::from_seconds(spans_s).unwrap(),
+        ..Limits::NONE
+    }
+}
+
+/// Every burn with any dv is flown inside a time window (to 1 microsecond).
+fn assert_burns_within(p: &Plan, spans_s: &[[f64; 2]]) {
+    for b in p.burns.iter().filter(|b| b.magnitude() > 0.0) {
+        assert!(
+            spans_s
+                .iter()
+                .any(|&[a, e]| b.t >= a - 1e-6 && b.t <= e + 1e-6),
+            "burn {}.{} of {} m/s at t = {} s",
+            b.revolution,
+            b.index,
+            b.magnitude(),
+            b.t
+        );
+    }
+}
+
+/// Example 3 (e 0.2 -> 0.21) with a window over the second revolution but its last 3,100 s: the
+/// burns planned by the frozen times near the end of it are flown later than planned (the change
+/// of e moves the perigee passage by minutes), so only retiming at the flown times keeps them in.
+/// Both strategies coast the first and the last revolutions.
+#[test]
+fn time_windows_hold_at_the_flown_burn_times_in_feedback_and_shooting() {
+    let s = paper_example(3).unwrap();
+    let initial = CartesianState::from_classical(&s.initial, MU).unwrap();
+    let target = s.target_elements().unwrap();
+    let window = [[86_400.0, 169_200.0]];
+    for strategy in [Strategy::Feedback, Strategy::Shooting] {
+        let base = PlanConfig::new(s.burn_spacing, 3).with_strategy(strategy);
+        let config = PlanConfig {
+            limits: time_windows(&window),
+            ..base
+        };
+        let p = plan(&initial, &target, &config).unwrap();
+        assert_burns_within(&p, &window);
+        let costs: Vec<f64> = p.revolutions.iter().map(|r| r.cost()).collect();
+        assert!(
+            costs[0] == 0.0 && costs[1] > 16.0 && costs[2] == 0.0,
+            "{costs:?}"
+        );
+        assert_eq!(p.burns.len(), 3 * 72);
+        if strategy == Strategy::Shooting {
+            assert!(p.converged());
+        }
+        println!("{strategy:?}: {costs:?}");
+    }
+    // Over the first half of the second revolution only, shooting costs more than without limits.
+    let shooting = PlanConfig::new(s.burn_spacing, 3).with_strategy(Strategy::Shooting);
+    let free = plan(&initial, &target, &shooting).unwrap().total_dv();
+    let half = [[86_400.0, 129_600.0]];
+    let config = PlanConfig {
+        limits: time_windows(&half),
+        ..shooting
+    };
+    let p = plan(&initial, &target, &config).unwrap();
+    assert_burns_within(&p, &half);
+    println!(
+        "half a revolution: {} m/s, unlimited {free} m/s",
+        p.total_dv()
+    );
+    assert!(p.converged() && p.total_dv() > 1.01 * free);
+}
+
+/// A window that opens no slot the plan reaches (before its start, or too short to make the
+/// change) is `Error::Limited` naming `windows_utc`, whatever the strategy; free burn locations
+/// with time windows are refused as with any limit.
+#[test]
+fn time_windows_that_open_nothing_reachable_are_limited() {
+    let s = paper_example(3).unwrap();
+    let initial = CartesianState::from_classical(&s.initial, MU).unwrap();
+    let target = s.target_elements().unwrap();
+    for window in [[-86_400.0, -1.0], [132_600.0, 133_800.0], [1e6, 2e6]] {
+        for strategy in [Strategy::Feedback, Strategy::Shooting] {
+            let config = PlanConfig {
+                limits: time_windows(&[window]),
+                ..PlanConfig::new(s.burn_spacing, 3).with_strategy(strategy)
+            };
+            let e = plan(&initial, &target, &config).unwrap_err();
+            assert!(
+                matches!(
+                    e,
+                    Error::Limited {
+                        limit: "windows_utc",
+                        revolutions: Some(3),
+                        ..
+                    }
+                ),
+                "{window:?} {strategy:?}: {e}"
+            );
+        }
+    }
+    let config = PlanConfig {
+        limits: time_windows(&[[0.0, 1e6]]),
+        ..PlanConfig::new(s.burn_spacing, 1).with_burn_locations(BurnLocations::Free)
+    };
+    let e = plan(&initial, &target, &config).unwrap_err();
+    assert!(matches!(e, Error::Unsupported { .. }), "{e}");
+}
+
+/// With both kinds of window closing slots, the one to blame is named: the time windows when the
+/// longitude windows alone would let the burns make the change, the longitude windows otherwise.
+#[test]
+fn the_binding_window_is_named() {
+    let s = paper_example(3).unwrap();
+    let n0 = s.initial.to_nonsingular().unwrap();
+    let (b, de, longitudes) = first_orbit(3);
+    let times = burn_times(&n0, &longitudes, MU).unwrap();
+    let blamed = |windows_deg: &[[f64; 2]], windows_s: &[[f64; 2]]| {
+        let limits = Limits {
+            windows: Windows::from_deg(windows_deg).unwrap(),
+            time_windows: TimeWindows::from_seconds(windows_s).unwrap(),
+            ..Limits::NONE
+        };
+        let open = limits.open_slots(&longitudes, &times);
+        let p = LimitedProblem::new(&b, &de, &Vector5::zeros(), &limits, Some(&open));
+        match p.and_then(|p| p.solve(&SolverOptions::new(SolverKind::Structured), None)) {
+            Err(Error::Limited { limit, .. }) => limit,
+            other => panic!("{other:?}"),
+        }
+    };
+    // Half an orbit of longitude is enough; its first slot alone (three of the five dof) is not.
+    let first_slot = [[0.0, times[0] + 1.0]];
+    assert_eq!(blamed(&[[0.0, 180.0]], &first_slot), "windows_utc");
+    assert_eq!(blamed(&[[0.0, 180.0]], &[[-10.0, -1.0]]), "windows_utc");
+    // One slot of longitude is not enough, whatever the time: with or without the time windows
+    // closing it too.
+    // (A window from 0 deg also opens the slot at 360 deg.)
+    assert_eq!(blamed(&[[101.0, 107.0]], &[[0.0, 1e6]]), "windows_deg");
+    assert_eq!(blamed(&[[101.0, 107.0]], &[[-10.0, -1.0]]), "windows_deg");
+    assert_eq!(blamed(&[[0.0, 7.0]], &[[0.0, 20_000.0]]), "windows_utc");
+    // The frozen times of the slots: the last is one period after the start.
+    let period = nsel::kepler::period(&n0, MU).unwrap();
+    assert!((times[71] - period).abs() <= 1e-6 * period && times[0] > 0.0);
+}
+
+/// A GEO relocation of 3 deg over four revolutions (a phase horizon), with burns allowed only in
+/// the second and third: the burns stay in the window in the receding horizon (feedback, which
+/// coasts the last revolution) and in shooting, and the shorter drift costs more.
+#[test]
+fn phase_horizon_under_time_windows() {
+    let c = ClassicalElements::new(A_GEO, 0.0, 0.0, 0.0, 0.0, 0.0).unwrap();
+    let initial = CartesianState::from_classical(&c, MU).unwrap();
+    let l0 = mean_longitude(&c.to_nonsingular().unwrap()).unwrap();
+    let target = TargetElements::from_classical(A_GEO, 0.0, 0.0, 0.0, 0.0)
+        .unwrap()
+        .with_mean_longitude(l0 + 3.0 * DEG)
+        .unwrap();
+    let period = 2.0 * std::f64::consts::PI * (A_GEO.powi(3) / MU).sqrt();
+    let window = [[period + 1.0, 3.0 * period - 1.0]];
+    for strategy in [Strategy::Feedback, Strategy::Shooting] {
+        let base = PlanConfig::new(5.0 * DEG, 4).with_strategy(strategy);
+        let free = plan(&initial, &target, &base).unwrap().total_dv();
+        let config = PlanConfig {
+            limits: time_windows(&window),
+            ..base
+        };
+        let p = plan(&initial, &target, &config).unwrap();
+        assert_burns_within(&p, &window);
+        let phase = p.final_phase_error().unwrap().unwrap();
+        println!(
+            "{strategy:?}: {} m/s (unlimited {free} m/s), phase error {:e} deg",
+            p.total_dv(),
+            phase.to_degrees()
+        );
+        assert!(p.total_dv() > 1.5 * free && phase.abs() < 1e-3 * DEG);
+        assert_eq!(p.revolutions[3].cost(), 0.0);
+    }
 }

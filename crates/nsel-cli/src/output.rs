@@ -203,6 +203,18 @@ fn limits_line(limits: &nsel_core::plan::Limits) -> Option<String> {
             .collect();
         parts.push(format!("windows_deg = {}", w.join(", ")));
     }
+    if !limits.time_windows.is_always() {
+        let w: Vec<String> = limits
+            .time_windows
+            .spans()
+            .iter()
+            .map(|w| format!("[{}, {}]", w[0], w[1]))
+            .collect();
+        parts.push(format!(
+            "windows_utc (s after the epoch) = {}",
+            w.join(", ")
+        ));
+    }
     Some(format!("limits: {}", parts.join("; ")))
 }
 

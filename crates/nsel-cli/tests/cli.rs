@@ -836,3 +836,59 @@ fn bad_limit_flags_exit_65_naming_them() {
     assert_eq!(out.status.code(), Some(65));
     assert!(String::from_utf8_lossy(&out.stderr).contains("max_dv_per_burn_m_s"));
 }
+
+#[test]
+fn windows_utc_in_the_json_report_and_the_table() {
+    let example = std::fs::read_to_string(repo().join("examples/scenarios/example3-general.toml"))
+        .unwrap()
+        .replace(
+            "mu_km3_s2",
+            "epoch = \"2027-01-01T00:00:00 UTC\"\nmu_km3_s2",
+        )
+        .replace(
+            "revolutions = 3",
+            "revolutions = 3\nstrategy = \"shooting\"",
+        );
+    let path = scratch("windows-utc.toml");
+    std::fs::write(
+        &path,
+        format!(
+            "{example}\n[limits]\nwindows_utc = [[\"2027-01-02T00:00:00 UTC\", \"2027-01-02T12:00:00 UTC\"]]\n"
+        ),
+    )
+    .unwrap();
+    let file = path.to_str().unwrap();
+    let out = nsel(&["plan", file, "--format", "json"]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let report: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
+    assert_eq!(
+        report["limits"]["windows_utc"][0],
+        serde_json::json!(["2027-01-02T00:00:00.000", "2027-01-02T12:00:00.000"])
+    );
+    for b in report["burns"].as_array().unwrap() {
+        if b["magnitude_m_s"].as_f64().unwrap() > 0.0 {
+            let t = b["t_s"].as_f64().unwrap();
+            assert!((86_400.0..=129_600.0).contains(&t), "{b}");
+        }
+    }
+    let table = stdout(&nsel(&["plan", file]));
+    assert!(
+        table.contains("limits: windows_utc (s after the epoch) = [86400, 129600]"),
+        "{table}"
+    );
+    // Without the epoch: exit 65 naming the key.
+    std::fs::write(
+        &path,
+        std::fs::read_to_string(&path)
+            .unwrap()
+            .replace("epoch = \"2027-01-01T00:00:00 UTC\"\n", ""),
+    )
+    .unwrap();
+    let out = nsel(&["plan", file]);
+    assert_eq!(out.status.code(), Some(65));
+    assert!(
+        stderr(&out).contains("limits.windows_utc"),
+        "{}",
+        stderr(&out)
+    );
+}

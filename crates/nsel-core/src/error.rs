@@ -157,7 +157,7 @@ pub enum Error {
     )]
     Limited {
         /// The scenario key of the binding limit (`max_dv_per_burn_m_s`, `axes`, `windows_deg`,
-        /// `axis_max_m_s`).
+        /// `windows_utc`, `axis_max_m_s`).
         limit: &'static str,
         /// The cap that binds, m/s, for a cap.
         cap_m_s: Option<f64>,

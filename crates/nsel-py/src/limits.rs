@@ -62,9 +62,10 @@ impl PyLimits {
             axes,
             axis_max_m_s,
             windows_deg: windows_deg.map(|w| w.into_iter().map(|(a, b)| [a, b]).collect()),
+            windows_utc: None,
         };
         let inner = table
-            .limits()
+            .limits(None)
             .map_err(|(key, problem)| invalid_input(format!("{key}: {problem}")))?;
         Ok(Self { inner })
     }

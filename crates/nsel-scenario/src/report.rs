@@ -147,12 +147,31 @@ pub struct LimitsJson {
     pub axis_max_m_s: [Option<f64>; 3],
     /// Burn windows in true longitude, deg (empty: always open).
     pub windows_deg: Vec<[f64; 2]>,
+    /// Burn windows in time, ISO 8601 UTC to the millisecond; absent when always open.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub windows_utc: Vec<[String; 2]>,
 }
 
 impl LimitsJson {
-    /// The report of `limits`, or None without limits.
-    pub fn of(limits: &nsel_core::plan::Limits) -> Option<Self> {
-        (!limits.is_none()).then(|| Self {
+    /// The report of `limits`, or None without limits; `utc` formats a time since the start
+    /// (None without an epoch, when the time windows are left out).
+    ///
+    /// # Errors
+    /// As `utc`.
+    pub fn of(
+        limits: &nsel_core::plan::Limits,
+        utc: impl Fn(f64) -> nsel_core::Result<Option<String>>,
+    ) -> nsel_core::Result<Option<Self>> {
+        if limits.is_none() {
+            return Ok(None);
+        }
+        let mut windows_utc = Vec::new();
+        for &[start, end] in limits.time_windows.spans() {
+            if let (Some(a), Some(b)) = (utc(start)?, utc(end)?) {
+                windows_utc.push([a, b]);
+            }
+        }
+        Ok(Some(Self {
             max_dv_per_burn_m_s: limits.max_dv_per_burn,
             axes: limits.axes.letters(),
             axis_max_m_s: limits.axis_max,
@@ -162,7 +181,8 @@ impl LimitsJson {
                 .iter()
                 .map(|w| [w[0] * RAD_TO_DEG, w[1] * RAD_TO_DEG])
                 .collect(),
-        })
+            windows_utc,
+        }))
     }
 }
 
@@ -272,7 +292,7 @@ pub fn plan_report(scenario: &Scenario, plan: &Plan) -> nsel_core::Result<PlanRe
         total_dv_m_s: plan.total_dv(),
         total_lower_bound_m_s: plan.total_lower_bound(),
         propellant_kg: propellant.as_ref().map(|p| p.iter().sum()),
-        limits: LimitsJson::of(&config.limits),
+        limits: LimitsJson::of(&config.limits, utc)?,
         revolutions: plan
             .revolutions
             .iter()

@@ -354,7 +354,7 @@ impl Builder {
             .plan
             .ok_or_else(|| self.key_error("plan", "missing table [plan]"))?;
         let mut config = self.plan(&plan, mu)?;
-        config.limits = crate::limits::limits(&self.path, file.limits.as_ref())?;
+        config.limits = crate::limits::limits(&self.path, file.limits.as_ref(), epoch)?;
         let min_burn_m_s = match plan.min_burn_m_s {
             None => DEFAULT_MIN_BURN_M_S,
             some => self.ranged("plan.min_burn_m_s", some, |x| x >= 0.0, "must be >= 0")?,

@@ -1,5 +1,6 @@
 //! Issue 15 in scenarios: the `[limits]` table, its validation (each bad value names its key),
-//! the propellant of a limited multi-burn plan against the rocket equation, and the JSON report.
+//! the propellant of a limited multi-burn plan against the rocket equation, the JSON report, and
+//! time windows (`windows_utc`) against the scenario's epoch.
 
 use std::path::Path;
 
@@ -84,4 +85,109 @@ fn bad_limits_name_their_key() {
         }
     }
     assert!(scenario("unknown_key = 1").is_err());
+}
+
+/// Example 3 by shooting from 2027-01-01T00:00:00 UTC, under `limits`.
+fn timed(limits: &str) -> Result<Scenario, ScenarioError> {
+    let text = EXAMPLE3
+        .replace(
+            "mu_km3_s2",
+            "epoch = \"2027-01-01T00:00:00 UTC\"\nmu_km3_s2",
+        )
+        .replace(
+            "revolutions = 3",
+            "revolutions = 3\nstrategy = \"shooting\"",
+        );
+    Scenario::parse(
+        &format!("{text}\n[limits]\n{limits}\n"),
+        false,
+        Path::new("timed.toml"),
+    )
+}
+
+/// A window over the first half of the second revolution: every burn with any dv is flown (and
+/// reported, by epoch) inside it, the first and last revolutions coast, and the plan costs more
+/// than without the window; the report gives the window back in UTC.
+#[test]
+fn windows_utc_keep_the_burns_in_time_and_cost_more() {
+    let (start, end) = ("2027-01-02T00:00:00.000", "2027-01-02T12:00:00.000");
+    let s = timed(&format!("windows_utc = [[\"{start} UTC\", \"{end} UTC\"]]")).unwrap();
+    let w = s.config.limits.time_windows.spans();
+    assert_eq!(w, &[[86_400.0, 129_600.0]]);
+    let plan = s.plan().unwrap();
+    let report = plan_report(&s, &plan).unwrap();
+    let burning: Vec<_> = report
+        .burns
+        .iter()
+        .filter(|b| b.magnitude_m_s > 0.0)
+        .collect();
+    assert!(burning.len() > 5);
+    for b in &burning {
+        let at = b.epoch_utc.as_deref().unwrap();
+        // ISO 8601 to the millisecond in one scale compares as text.
+        assert!(at >= start && at <= end && b.revolution == 1, "{at}");
+        assert!(b.t_s >= w[0][0] && b.t_s <= w[0][1]);
+    }
+    let costs: Vec<f64> = plan.revolutions.iter().map(|r| r.cost()).collect();
+    assert!(costs[0] == 0.0 && costs[2] == 0.0 && plan.converged());
+    let unlimited = timed("").unwrap().plan().unwrap().total_dv();
+    println!(
+        "windows_utc: {} m/s, unlimited {unlimited} m/s",
+        plan.total_dv()
+    );
+    assert!(plan.total_dv() > 1.01 * unlimited);
+    let limits = report.limits.unwrap();
+    assert_eq!(limits.windows_utc, [[start.to_string(), end.to_string()]]);
+    assert!(limits.windows_deg.is_empty());
+}
+
+#[test]
+fn windows_utc_that_open_nothing_reachable_are_limited() {
+    let s = timed("windows_utc = [[\"2026-12-31T00:00:00 UTC\", \"2026-12-31T12:00:00 UTC\"]]")
+        .unwrap();
+    // Wholly before the start: accepted, and it closes every slot of the plan.
+    assert!(s.config.limits.time_windows.spans()[0][1] < 0.0);
+    let e = s.plan().unwrap_err();
+    assert!(
+        matches!(
+            e,
+            nsel_core::Error::Limited {
+                limit: "windows_utc",
+                ..
+            }
+        ),
+        "{e}"
+    );
+    assert!(e.to_string().contains("windows_utc"), "{e}");
+}
+
+#[test]
+fn bad_windows_utc_name_their_key() {
+    let pair = |a: &str, b: &str| format!("windows_utc = [[\"{a}\", \"{b}\"]]");
+    for text in [
+        pair("2027-01-02T00:00:00 UTC", "2027-01-02T00:00:00 UTC"),
+        pair("2027-01-02T05:00:00 UTC", "2027-01-02T01:00:00 UTC"),
+        pair("2027-01-02T00:00:00", "2027-01-02T01:00:00 UTC"),
+        pair("2027-01-02T00:00:00 UTC", "tomorrow UTC"),
+        pair("2027-02-30T00:00:00 UTC", "2027-03-01T00:00:00 UTC"),
+        "windows_utc = [[\"2027-01-02T00:00:00 UTC\", \"2027-01-02T05:00:00 UTC\"], [\"2027-01-02T04:00:00 UTC\", \"2027-01-02T06:00:00 UTC\"]]".to_string(),
+        "windows_utc = [[\"2027-01-02T00:00:00 UTC\"]]".to_string(),
+    ] {
+        match timed(&text) {
+            Err(e @ (ScenarioError::Value { .. } | ScenarioError::Syntax { .. })) => {
+                assert!(e.to_string().contains("windows_utc"), "{text}: {e}");
+            }
+            other => panic!("{text}: {other:?}"),
+        }
+    }
+    // Without an epoch the windows have no time origin.
+    let e = scenario(&pair("2027-01-02T00:00:00 UTC", "2027-01-02T05:00:00 UTC")).unwrap_err();
+    assert!(
+        matches!(e, ScenarioError::Value { ref key, .. } if key == "limits.windows_utc")
+            && e.to_string().contains("epoch"),
+        "{e}"
+    );
+    // Another time scale is converted: 37 s of TAI - UTC in 2027.
+    let s = timed(&pair("2027-01-02T00:00:37 TAI", "2027-01-02T01:00:00 UTC")).unwrap();
+    assert!((s.config.limits.time_windows.spans()[0][0] - 86_400.0).abs() < 1e-6);
 }

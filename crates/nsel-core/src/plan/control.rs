@@ -46,6 +46,27 @@ pub fn burn_longitudes(lambda0: f64, spacing: f64) -> Result<Vec<f64>> {
         .collect())
 }
 
+/// Times of burns at true longitudes `longitudes` (rad, unwrapped, increasing from
+/// `elements.lambda`) on the frozen orbit `elements`, s after it is at `elements.lambda`:
+/// `t_j = (l(lambda_j) - l(lambda_0)) / n`, with the mean longitude l of
+/// [`crate::kepler::mean_longitude`] (exact for a coast; the leg's earlier burns move the flown
+/// times only to second order).
+///
+/// # Errors
+/// Invalid elements or `mu`; non-finite longitudes.
+pub fn burn_times(elements: &NonsingularElements, longitudes: &[f64], mu: f64) -> Result<Vec<f64>> {
+    validate_mu(mu)?;
+    let l0 = crate::kepler::mean_longitude(elements)?;
+    let n = elements.mean_motion(mu);
+    longitudes
+        .iter()
+        .map(|&lambda| {
+            crate::math::require_finite("burn longitude", lambda)?;
+            Ok((crate::kepler::mean_longitude(&elements.with_lambda(lambda))? - l0) / n)
+        })
+        .collect()
+}
+
 /// The 5 x 3N control matrix B of Eq (90): column block j maps the j-th burn (radial, in-track,
 /// cross-track, m/s) to the change in (a \[m\], xi, eta, zeta, psi). Every element is frozen at the
 /// start of the correction orbit except r_j and lambda_j (Eqs 70-74), so block j is the first five

@@ -31,14 +31,18 @@ pub mod target;
 #[cfg(feature = "clarabel")]
 pub mod clarabel_backend;
 
-pub use control::{burn_count, burn_longitudes, control_block, control_matrix, control_matrix_at};
+pub use control::{
+    burn_count, burn_longitudes, burn_times, control_block, control_matrix, control_matrix_at,
+};
 pub use flight::{
     Burn, BurnLocations, Dynamics, EARTH_RADIUS, ElementErrors, HistorySample, MAX_BURNS, Plan,
     PlanConfig, PrimerCheck, RevolutionReport, ShootingOptions, Strategy, TargetTolerance, TwoBody,
     plan, plan_observed, plan_with,
 };
 pub use free::{FreeOptions, FreeSolution, certify_continuum, solve_free};
-pub use limits::{Axes, LimitedProblem, Limits, MinCap, Windows, min_feasible_cap};
+pub use limits::{
+    Axes, LimitedProblem, Limits, MinCap, OpenSlots, TimeWindows, Windows, min_feasible_cap,
+};
 pub use problem::{ConeSpec, ConicProgram, ImpulseProblem, ImpulseSolution};
 pub use rows::{ELEMENT_NAMES, MAX_ROWS, RowSet};
 pub use solve::{SolverKind, SolverOptions, solve, solve_impulses};

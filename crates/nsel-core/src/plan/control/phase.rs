@@ -22,7 +22,7 @@ use crate::elements::{NonsingularElements, validate_mu};
 use crate::gve::mean_longitude_row_unchecked;
 use crate::kepler::mean_longitude;
 use crate::math::require_finite_result;
-use crate::plan::control::{burn_longitudes, control_matrix};
+use crate::plan::control::{burn_longitudes, burn_times, control_matrix};
 use crate::{Error, Result};
 
 /// Row of the mean longitude in a horizon's B (after the five rows of Eq 90).
@@ -73,15 +73,14 @@ pub fn horizon_matrix(
     let l0 = mean_longitude(elements)?;
     let n = elements.mean_motion(mu);
     let dn_da = -1.5 * n / elements.a;
-    let mut longitudes = Vec::with_capacity(per_orbit * revolutions);
-    let mut times = Vec::with_capacity(per_orbit * revolutions);
-    for k in 0..revolutions {
-        for &lambda in &orbit {
-            let lambda = lambda + core::f64::consts::TAU * k as f64;
-            longitudes.push(lambda);
-            times.push((mean_longitude(&elements.with_lambda(lambda))? - l0) / n);
-        }
-    }
+    let longitudes: Vec<f64> = (0..revolutions)
+        .flat_map(|k| {
+            orbit
+                .iter()
+                .map(move |&lambda| lambda + core::f64::consts::TAU * k as f64)
+        })
+        .collect();
+    let times = burn_times(elements, &longitudes, mu)?;
     let t_final = times.last().copied().unwrap_or(0.0);
     let mut b = DMatrix::zeros(PHASE_ROW + 1, 3 * longitudes.len());
     for (j, (&lambda, &t)) in longitudes.iter().zip(&times).enumerate() {

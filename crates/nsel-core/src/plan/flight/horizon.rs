@@ -26,7 +26,7 @@ use crate::plan::flight::placement::GridPlacement;
 use crate::plan::flight::report::{Burn, RevolutionReport};
 use crate::plan::flight::shooting::shoot;
 use crate::plan::flight::two_body::{Waypoint, fly};
-use crate::plan::flight::unwrapped_elements;
+use crate::plan::flight::{coast, may_coast, unwrapped_elements};
 use crate::plan::problem::ImpulseSolution;
 use crate::plan::target::TargetElements;
 use crate::{Error, Result};
@@ -129,17 +129,39 @@ pub(crate) fn fly_horizon(
             }
             Ok(end)
         };
-        let mut placed = GridPlacement::new(
+        let shot = GridPlacement::new(
             config,
             &horizon.b,
             horizon.longitudes.clone(),
+            &horizon.times,
+            here.t,
             &commanded,
             negligible,
-        )?;
-        let shot = shoot(&mut placed, commanded, config, target.a(), |_, dv| {
-            let end = fly_leg(&from, dv, predicting, &mut leg, &mut ends)?;
-            Ok((end, residual6(target, l0, &end, mu)?))
-        })?;
+        )
+        .and_then(|mut placed| {
+            shoot(&mut placed, commanded, config, target.a(), |_, dv| {
+                let end = fly_leg(&from, dv, predicting, &mut leg, &mut ends)?;
+                let times = leg.iter().map(|b| b.t).collect();
+                Ok((end, residual6(target, l0, &end, mu)?, times))
+            })
+        });
+        // A receding horizon whose time windows close what it needs flies its first revolution
+        // without burns, as a correction orbit does.
+        let shot = match shot {
+            Err(e)
+                if config.strategy == Strategy::Feedback
+                    && may_coast(&e, first, config, revolutions) =>
+            {
+                let report = coast(here, &mut leg, first, target, config, dynamics)?;
+                burns.append(&mut leg);
+                if observer(&report).is_break() {
+                    return Err(Error::Interrupted { revolution: first });
+                }
+                revolutions.push(report);
+                continue;
+            }
+            other => other?,
+        };
         let end = if predicting {
             fly_leg(here, &shot.solution.dv, false, &mut leg, &mut ends)?
         } else {

@@ -125,7 +125,13 @@ pub fn plan_with(
         .map_err(|e| e.with_horizon(config.revolutions))?;
     }
     for revolution in revolutions.len()..config.revolutions {
-        let report = correction_orbit(&mut here, &mut leg, revolution, target, config, dynamics)
+        let report =
+            match correction_orbit(&mut here, &mut leg, revolution, target, config, dynamics) {
+                Err(e) if may_coast(&e, revolution, config, &revolutions) => {
+                    coast(&mut here, &mut leg, revolution, target, config, dynamics)
+                }
+                other => other,
+            }
             .map_err(|e| e.with_horizon(config.revolutions))?;
         burns.append(&mut leg);
         if observer(&report).is_break() {
@@ -154,6 +160,76 @@ pub(crate) fn unwrapped_elements(here: &Waypoint, mu: f64) -> Result<crate::Nons
     Ok(osculating.with_lambda(here.longitude + wrap_pi(osculating.lambda - here.longitude)))
 }
 
+/// Whether a revolution whose plan failed with `error` is flown without burns instead: when the
+/// time windows (`windows_utc`) leave its burns unable to make the change, and a later revolution
+/// may still make it or an earlier one has burned. Otherwise (the windows leave no burn in the whole
+/// plan) the error stands.
+pub(crate) fn may_coast(
+    error: &Error,
+    revolution: usize,
+    config: &PlanConfig,
+    flown: &[RevolutionReport],
+) -> bool {
+    matches!(
+        error,
+        Error::Limited {
+            limit: "windows_utc",
+            evidence: crate::LimitEvidence::Range { .. },
+            ..
+        }
+    ) && (revolution + 1 < config.revolutions || flown.iter().any(|r| r.solution.cost > 0.0))
+}
+
+/// Flies one revolution from `here` without burns (the slots of the grid, all at zero dv), leaves
+/// them in `leg` and moves `here` to its end: a revolution the time windows close. Its report
+/// commands nothing and carries the zero solution.
+pub(crate) fn coast(
+    here: &mut Waypoint,
+    leg: &mut Vec<Burn>,
+    revolution: usize,
+    target: &TargetElements,
+    config: &PlanConfig,
+    dynamics: &dyn Dynamics,
+) -> Result<RevolutionReport> {
+    let mu = config.mu;
+    let lambda0 = unwrapped_elements(here, mu)?.lambda;
+    let longitudes = crate::plan::control::burn_longitudes(lambda0, config.burn_spacing)?;
+    let dv = alloc::vec![[0.0; 3]; longitudes.len()];
+    leg.clear();
+    let end = fly(
+        here,
+        revolution,
+        &longitudes,
+        &dv,
+        dynamics,
+        mu,
+        config.min_radius,
+        leg,
+        false,
+    )?;
+    let report = RevolutionReport {
+        revolution,
+        t_start: here.t,
+        commanded: [0.0; 5],
+        solution: crate::plan::ImpulseSolution {
+            dv,
+            cost: 0.0,
+            lower_bound: 0.0,
+            dual: alloc::vec![0.0; 5],
+            constraint_residual: 0.0,
+            status: crate::SolverStatus::Solved,
+            iterations: 0,
+            dropped: crate::plan::RowSet::EMPTY,
+        },
+        shooting_iterations: 0,
+        residual: target.error_from(&unwrapped_elements(&end, mu)?).into(),
+        burn_locations: config.burn_locations,
+        primer: None,
+    };
+    *here = end;
+    Ok(report)
+}
+
 /// Plans one orbit from `here` with the configured strategy, flies it, leaves its burns in `leg`
 /// and moves `here` to the end of the orbit.
 fn correction_orbit(
@@ -177,7 +253,7 @@ fn correction_orbit(
     let from = if predicting { &estimate } else { &*here };
     let start = unwrapped_elements(&estimate, mu)?;
     let commanded = target.error_from(&start);
-    let mut placed = orbit_placement(config, &start, &commanded)?;
+    let mut placed = orbit_placement(config, &start, estimate.t, &commanded)?;
     let fly_orbit = |from: &Waypoint,
                      longitudes: &[f64],
                      dv: &[[f64; 3]],
@@ -203,7 +279,10 @@ fn correction_orbit(
         commanded,
         config,
         target.a(),
-        |longitudes, dv| fly_orbit(from, longitudes, dv, predicting, leg),
+        |longitudes, dv| {
+            let (end, residual) = fly_orbit(from, longitudes, dv, predicting, leg)?;
+            Ok((end, residual, leg.iter().map(|b| b.t).collect()))
+        },
     )?;
     let (end, residual) = if predicting {
         fly_orbit(here, placed.longitudes(), &shot.solution.dv, false, leg)?

@@ -9,10 +9,10 @@ use alloc::vec::Vec;
 
 use nalgebra::{DMatrix, SVector, Vector5};
 
-use crate::plan::control::{burn_longitudes, control_matrix, control_matrix_at};
+use crate::plan::control::{burn_longitudes, burn_times, control_matrix, control_matrix_at};
 use crate::plan::flight::config::{BurnLocations, PlanConfig};
 use crate::plan::free::{FreeOptions, certify_continuum, solve_free};
-use crate::plan::limits::LimitedProblem;
+use crate::plan::limits::{LimitedProblem, OpenSlots};
 use crate::plan::problem::{ImpulseProblem, ImpulseSolution};
 use crate::{Error, NonsingularElements, Result};
 
@@ -32,6 +32,19 @@ pub(crate) trait Placement<const M: usize> {
         previous: Option<&ImpulseSolution>,
     ) -> Result<ImpulseSolution>;
 
+    /// Closes the slots whose flown times `times` (s since the plan's start, of the leg's first
+    /// `times.len()` slots) are outside the time windows, and rebuilds the problem if any is;
+    /// returns whether `dv` burns in a slot so closed (the leg must then be solved again).
+    ///
+    /// # Errors
+    /// As building the placement ([`Error::Limited`] when the slots left cannot make the change).
+    fn retime(
+        &mut self,
+        times: &[f64],
+        dv: &[[f64; 3]],
+        commanded: &SVector<f64, M>,
+    ) -> Result<bool>;
+
     /// `previous` moved along its active burns (at their longitudes) by the least-norm change that
     /// adds `residual` to the element change, for the new `commanded`, and certified: the
     /// continued shooting step (see [`ImpulseProblem::shift_along`]). A move that would break a
@@ -45,7 +58,8 @@ pub(crate) trait Placement<const M: usize> {
 }
 
 /// The placement that `config` asks for, for the correction orbit from `start`
-/// (lambda_0 = `start.lambda`) with the first command `commanded`.
+/// (lambda_0 = `start.lambda`, at `t_start` s after the plan's start) with the first command
+/// `commanded`.
 ///
 /// # Errors
 /// As [`control_matrix`] and [`LimitedProblem::new`]; [`Error::Unsupported`] for free locations
@@ -53,16 +67,20 @@ pub(crate) trait Placement<const M: usize> {
 pub(crate) fn orbit_placement<'a>(
     config: &'a PlanConfig,
     start: &NonsingularElements,
+    t_start: f64,
     commanded: &Vector5<f64>,
 ) -> Result<Box<dyn Placement<5> + 'a>> {
     Ok(match config.burn_locations {
         BurnLocations::Grid => {
             let b = control_matrix(start, config.burn_spacing, config.mu)?;
             let longitudes = burn_longitudes(start.lambda, config.burn_spacing)?;
+            let times = burn_times(start, &longitudes, config.mu)?;
             Box::new(GridPlacement::new(
                 config,
                 &b,
                 longitudes,
+                &times,
+                t_start,
                 commanded,
                 config.tolerance.rows(),
             )?)
@@ -101,14 +119,17 @@ fn active_burns(previous: &ImpulseSolution) -> Vec<bool> {
 /// limits: one B per leg, and each solve only updates its right-hand side.
 pub(crate) struct GridPlacement<'a, const M: usize> {
     config: &'a PlanConfig,
+    b: DMatrix<f64>,
     longitudes: Vec<f64>,
+    open: OpenSlots,
     negligible: SVector<f64, M>,
     problem: LimitedProblem<M>,
 }
 
 impl<'a, const M: usize> GridPlacement<'a, M> {
-    /// Burns at `longitudes` with B = `b` (M x 3N), the windows of `config.limits` closing the
-    /// slots outside them, rows within `negligible` dropped when the burns cannot move them.
+    /// Burns at `longitudes` and `times` (s after the leg's start, which is `t_start` s after the
+    /// plan's) with B = `b` (M x 3N), the windows of `config.limits` closing the slots outside
+    /// them, rows within `negligible` dropped when the burns cannot move them.
     ///
     /// # Errors
     /// As [`LimitedProblem::new`].
@@ -116,14 +137,19 @@ impl<'a, const M: usize> GridPlacement<'a, M> {
         config: &'a PlanConfig,
         b: &DMatrix<f64>,
         longitudes: Vec<f64>,
+        times: &[f64],
+        t_start: f64,
         commanded: &SVector<f64, M>,
         negligible: SVector<f64, M>,
     ) -> Result<Self> {
-        let open = config.limits.open_slots(&longitudes);
+        let since_start: Vec<f64> = times.iter().map(|t| t_start + t).collect();
+        let open = config.limits.open_slots(&longitudes, &since_start);
         let problem = LimitedProblem::new(b, commanded, &negligible, &config.limits, Some(&open))?;
         Ok(Self {
             config,
+            b: b.clone(),
             longitudes,
+            open,
             negligible,
             problem,
         })
@@ -146,6 +172,28 @@ impl<const M: usize> Placement<M> for GridPlacement<'_, M> {
         // Each iteration re-solves the same B with a nearby de: warm-start from its dual.
         self.problem
             .solve(&self.config.solver, previous.map(|s| s.dual.as_slice()))
+    }
+
+    fn retime(
+        &mut self,
+        times: &[f64],
+        dv: &[[f64; 3]],
+        commanded: &SVector<f64, M>,
+    ) -> Result<bool> {
+        let closed = self.open.retime(&self.config.limits.time_windows, times);
+        if closed.is_empty() {
+            return Ok(false);
+        }
+        self.problem = LimitedProblem::new(
+            &self.b,
+            commanded,
+            &self.negligible,
+            &self.config.limits,
+            Some(&self.open),
+        )?;
+        Ok(closed
+            .iter()
+            .any(|&j| dv.get(j).is_some_and(|d| d.iter().any(|&x| x != 0.0))))
     }
 
     fn shift(
@@ -199,6 +247,11 @@ impl Placement<5> for FreePlacement<'_> {
         )?;
         self.longitudes = free.longitudes;
         Ok(free.solution)
+    }
+
+    /// Free locations take no limits ([`orbit_placement`] refuses them): nothing to close.
+    fn retime(&mut self, _: &[f64], _: &[[f64; 3]], _: &Vector5<f64>) -> Result<bool> {
+        Ok(false)
     }
 
     fn shift(

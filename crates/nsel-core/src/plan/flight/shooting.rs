@@ -4,6 +4,8 @@
 //! is generic over the rows of B: the five elements of one correction orbit, or the six of a
 //! horizon with its phase row.
 
+use alloc::vec::Vec;
+
 use nalgebra::SVector;
 
 use crate::plan::flight::config::{PlanConfig, Strategy};
@@ -37,8 +39,14 @@ pub(crate) struct Shot<const M: usize> {
 
 /// Solves `min sum ||dv_j|| s.t. B dv = commanded` with `placed` (the leg's burns, under the
 /// plan's limits) and flies it with `fly` (given the burns' longitudes and dv), which returns
-/// where the leg ends and its residual; with [`Strategy::Shooting`], iterates until row 0 is
-/// within `tol_a` and the others within `tol_elements`. `target_a` (m) scales the round-off test.
+/// where the leg ends, its residual and the times its slots were flown at (s since the plan's
+/// start); with [`Strategy::Shooting`], iterates until row 0 is within `tol_a` and the others
+/// within `tol_elements`. `target_a` (m) scales the round-off test.
+///
+/// The time windows hold at the flown times: after each flight, the slots flown outside them are
+/// closed ([`Placement::retime`]), and a plan that burned in one is solved again for the same
+/// command and flown again, in feedback too. Slots only close, so this ends (at worst with
+/// [`Error::Limited`] naming `windows_utc`).
 ///
 /// # Errors
 /// The errors of the solver and of `fly`; [`Error::ShootingNotConverged`] at the iteration cap.
@@ -47,7 +55,7 @@ pub(crate) fn shoot<const M: usize>(
     mut commanded: SVector<f64, M>,
     config: &PlanConfig,
     target_a: f64,
-    mut fly: impl FnMut(&[f64], &[[f64; 3]]) -> Result<(Waypoint, SVector<f64, M>)>,
+    mut fly: impl FnMut(&[f64], &[[f64; 3]]) -> Result<(Waypoint, SVector<f64, M>, Vec<f64>)>,
 ) -> Result<Shot<M>> {
     let mut iterations = 0;
     let mut best_error = f64::INFINITY;
@@ -55,7 +63,11 @@ pub(crate) fn shoot<const M: usize>(
     let mut solution = placed.solve(&commanded, None)?;
     loop {
         iterations += 1;
-        let (end, residual) = fly(placed.longitudes(), &solution.dv)?;
+        let (end, residual, times) = fly(placed.longitudes(), &solution.dv)?;
+        if placed.retime(&times, &solution.dv, &commanded)? {
+            solution = placed.solve(&commanded, Some(&solution))?;
+            continue;
+        }
         let shooting = &config.shooting;
         let others = residual.rows(1, M - 1).amax();
         let converged = residual[0].abs() < shooting.tol_a && others < shooting.tol_elements;

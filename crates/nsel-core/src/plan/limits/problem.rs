@@ -4,7 +4,7 @@ use alloc::vec::Vec;
 
 use nalgebra::{DMatrix, SVector};
 
-use super::{Limits, min_feasible_cap_of};
+use super::{Limits, OpenSlots, min_feasible_cap_of};
 use crate::plan::problem::{ImpulseProblem, ImpulseSolution};
 use crate::plan::solve::{SolverKind, SolverOptions, solve};
 use crate::plan::structured::capped::{certify_capped, solve_capped};
@@ -26,24 +26,29 @@ pub struct LimitedProblem<const M: usize = 5> {
     open: Vec<usize>,
     /// N of the full problem.
     burns: usize,
+    /// The windows that closed slots and are blamed when the open burns cannot make the change
+    /// (`windows_deg` or `windows_utc`; see [`LimitedProblem::new`]).
+    window_limit: &'static str,
 }
 
 impl<const M: usize> LimitedProblem<M> {
-    /// The problem `B dv = de` (B: M x 3N, caller's units) under `limits`, with `open[j]` telling
-    /// whether burn j lies in a window (`None`: all open; see [`Limits::open_slots`]), and the
+    /// The problem `B dv = de` (B: M x 3N, caller's units) under `limits`, with `open` telling
+    /// which burns the windows leave open (`None`: all open; see [`Limits::open_slots`]), and the
     /// tolerance of [`ImpulseProblem::with_tolerance`]. With [`Limits::NONE`] and every slot open
     /// the problem is built from B itself, so every result is the unlimited one, bit for bit.
     ///
     /// # Errors
     /// As [`ImpulseProblem::with_tolerance`], and [`Limits::validate`]'s; [`Error::Dimension`]
-    /// if `open` is not one flag per burn; [`Error::Limited`] naming `windows_deg` or `axes`
-    /// when the open burns or the allowed axes cannot move an element that must change.
+    /// if `open` is not one slot per burn; [`Error::Limited`] naming `axes`, `windows_deg` or
+    /// `windows_utc` when the open burns or the allowed axes cannot move an element that must
+    /// change: the axes if they alone (every slot open) cannot, else the time windows if the
+    /// longitude windows alone could, else the longitude windows.
     pub fn new(
         b: &DMatrix<f64>,
         de: &SVector<f64, M>,
         negligible: &SVector<f64, M>,
         limits: &Limits,
-        open: Option<&[bool]>,
+        open: Option<&OpenSlots>,
     ) -> Result<Self> {
         limits.validate()?;
         let burns = b.ncols() / 3;
@@ -56,33 +61,35 @@ impl<const M: usize> LimitedProblem<M> {
                 got: o.len(),
             });
         }
-        let open: Vec<usize> = (0..burns).filter(|&j| open.is_none_or(|o| o[j])).collect();
+        let open_slots = open;
+        let open: Vec<usize> = (0..burns)
+            .filter(|&j| open_slots.is_none_or(|o| o.is_open(j)))
+            .collect();
         let restricted = open.len() < burns || !limits.axes.is_all();
+        let window_limit = open_slots.map_or("windows_deg", |o| {
+            window_limit(o, b, de, negligible, limits)
+        });
         if !restricted {
             return Ok(Self {
                 problem: ImpulseProblem::with_tolerance(b, de, negligible)?,
                 limits: *limits,
                 open,
                 burns,
+                window_limit,
             });
         }
         if open.is_empty() {
-            return Err(Error::Limited {
-                limit: "windows_deg",
-                cap_m_s: None,
-                min_feasible_cap_m_s: None,
-                revolutions: None,
-                evidence: LimitEvidence::Range { residual: 1.0 },
-            });
+            return Err(range_limited(window_limit, 1.0));
         }
         let reduced = reduce(b, &open, limits);
         let problem = ImpulseProblem::with_tolerance(&reduced, de, negligible)
-            .map_err(|e| range_error(e, b, de, negligible, limits))?;
+            .map_err(|e| range_error(e, b, de, negligible, limits, window_limit))?;
         Ok(Self {
             problem,
             limits: *limits,
             open,
             burns,
+            window_limit,
         })
     }
 
@@ -297,13 +304,7 @@ impl<const M: usize> LimitedProblem<M> {
     /// [`Error::Limited`] (axes or windows), a cap below the smallest feasible one too.
     fn check_feasible(&self) -> Result<()> {
         if let Err(Error::Infeasible { residual }) = self.problem.check_reachable() {
-            return Err(Error::Limited {
-                limit: self.restricting_limit(),
-                cap_m_s: None,
-                min_feasible_cap_m_s: None,
-                revolutions: None,
-                evidence: LimitEvidence::Range { residual },
-            });
+            return Err(range_limited(self.restricting_limit(), residual));
         }
         if let Some(u) = self.limits.max_dv_per_burn {
             let min = min_feasible_cap_of(&self.problem)?;
@@ -326,7 +327,7 @@ impl<const M: usize> LimitedProblem<M> {
     /// The limit that restricts the range: the windows if any slot is closed, else the axes.
     fn restricting_limit(&self) -> &'static str {
         if self.open.len() < self.burns {
-            "windows_deg"
+            self.window_limit
         } else {
             "axes"
         }
@@ -437,29 +438,75 @@ fn reduce(b: &DMatrix<f64>, open: &[usize], limits: &Limits) -> DMatrix<f64> {
     out
 }
 
+/// The change is outside the range of the allowed burns, because of `limit`.
+fn range_limited(limit: &'static str, residual: f64) -> Error {
+    Error::Limited {
+        limit,
+        cap_m_s: None,
+        min_feasible_cap_m_s: None,
+        revolutions: None,
+        evidence: LimitEvidence::Range { residual },
+    }
+}
+
+/// Whether the burns `open` (with the allowed axes) can make the change `de`.
+fn reaches<const M: usize>(
+    b: &DMatrix<f64>,
+    open: &[usize],
+    de: &SVector<f64, M>,
+    negligible: &SVector<f64, M>,
+    limits: &Limits,
+) -> bool {
+    !open.is_empty()
+        && ImpulseProblem::with_tolerance(&reduce(b, open, limits), de, negligible)
+            .and_then(|p| p.check_reachable())
+            .is_ok()
+}
+
+/// The windows to blame for slots that are closed: the kind that alone closes slots, or when
+/// both do, the time windows if the longitude windows alone would let the burns make `de`.
+fn window_limit<const M: usize>(
+    open: &OpenSlots,
+    b: &DMatrix<f64>,
+    de: &SVector<f64, M>,
+    negligible: &SVector<f64, M>,
+    limits: &Limits,
+) -> &'static str {
+    match open.closed_by() {
+        (false, true) => "windows_utc",
+        (true, true) => {
+            let in_longitude: Vec<usize> = open.open_in_longitude().collect();
+            if reaches(b, &in_longitude, de, negligible, limits) {
+                "windows_utc"
+            } else {
+                "windows_deg"
+            }
+        }
+        _ => "windows_deg",
+    }
+}
+
 /// An unreachable element of the reduced problem, named by the limit that causes it: the axes if
-/// they alone (every slot open) already cannot move it, the windows otherwise.
+/// they alone (every slot open) already cannot move it, the windows (`window_limit`) otherwise.
 fn range_error<const M: usize>(
     error: Error,
     b: &DMatrix<f64>,
     de: &SVector<f64, M>,
     negligible: &SVector<f64, M>,
     limits: &Limits,
+    window_limit: &'static str,
 ) -> Error {
     let Error::Unreachable { .. } = error else {
         return error;
     };
     let all: Vec<usize> = (0..b.ncols() / 3).collect();
     let axes_only = ImpulseProblem::with_tolerance(&reduce(b, &all, limits), de, negligible);
-    Error::Limited {
-        limit: if axes_only.is_err() {
+    range_limited(
+        if axes_only.is_err() {
             "axes"
         } else {
-            "windows_deg"
+            window_limit
         },
-        cap_m_s: None,
-        min_feasible_cap_m_s: None,
-        revolutions: None,
-        evidence: LimitEvidence::Range { residual: 1.0 },
-    }
+        1.0,
+    )
 }
