@@ -4,15 +4,16 @@
 use std::collections::BTreeMap;
 
 use nsel_core::plan::{Axes, Limits};
-use nsel_scenario::LimitsTable;
+use nsel_scenario::{Epoch, LimitsTable};
 use pyo3::prelude::*;
 
 use crate::errors::invalid_input;
 
-/// Operational limits of the burns: a per-burn dv cap, the allowed thrust axes, per-axis caps and
-/// true-longitude windows; each keeps the problem convex, so the plan stays optimal and certified.
+/// Operational limits of the burns: a per-burn dv cap, the allowed thrust axes, per-axis caps,
+/// true-longitude and time windows; each keeps the problem convex, so the plan stays optimal and
+/// certified.
 ///
-/// Limits(max_dv_per_burn_m_s=None, axes="rtn", axis_max_m_s=None, windows_deg=None)
+/// Limits(max_dv_per_burn_m_s=None, axes="rtn", axis_max_m_s=None, windows_deg=None, windows_utc=None)
 ///
 /// Parameters
 /// ----------
@@ -25,6 +26,10 @@ use crate::errors::invalid_input;
 ///     Caps on single components [m/s], keyed "r", "t" or "n": {"n": 2.0, "t": 0.3}.
 /// windows_deg : sequence of (start, end) or None, optional
 ///     True-longitude ranges of each orbit (mod 360, deg) in which burns may be placed.
+/// windows_utc : sequence of (start, end) or None, optional
+///     Time ranges in which burns may be placed, epochs with their time scale
+///     ("2027-01-02T00:00:00 UTC"); converted to seconds since the Scenario's (or plan's) epoch,
+///     which they need.
 ///
 /// Raises
 /// ------
@@ -33,21 +38,48 @@ use crate::errors::invalid_input;
 #[pyclass(frozen, eq, module = "nsel", name = "Limits")]
 #[derive(Clone, PartialEq)]
 pub(crate) struct PyLimits {
-    pub(crate) inner: Limits,
+    /// The limits without the time windows (which need an epoch: see [`PyLimits::at_epoch`]).
+    inner: Limits,
+    /// The time windows as given.
+    windows_utc: Vec<[String; 2]>,
+}
+
+impl PyLimits {
+    /// The planner's limits, with the time windows in seconds since `epoch` (the plan's start).
+    ///
+    /// # Errors
+    /// InvalidInputError naming `windows_utc` when there are time windows and no epoch.
+    pub(crate) fn at_epoch(&self, epoch: Option<Epoch>) -> PyResult<Limits> {
+        if self.windows_utc.is_empty() {
+            return Ok(self.inner);
+        }
+        let table = LimitsTable {
+            windows_utc: Some(self.windows_utc.clone()),
+            ..LimitsTable::default()
+        };
+        let timed = table
+            .limits(epoch)
+            .map_err(|(key, problem)| invalid_input(format!("{key}: {problem}")))?;
+        Ok(Limits {
+            time_windows: timed.time_windows,
+            ..self.inner
+        })
+    }
 }
 
 #[pymethods]
 impl PyLimits {
     #[new]
-    #[pyo3(signature = (max_dv_per_burn_m_s = None, axes = None, axis_max_m_s = None, windows_deg = None))]
+    #[pyo3(signature = (max_dv_per_burn_m_s = None, axes = None, axis_max_m_s = None, windows_deg = None, windows_utc = None))]
     #[pyo3(
-        text_signature = "(max_dv_per_burn_m_s=None, axes='rtn', axis_max_m_s=None, windows_deg=None)"
+        text_signature = "(max_dv_per_burn_m_s=None, axes='rtn', axis_max_m_s=None, windows_deg=None, windows_utc=None)"
     )]
     fn new(
         max_dv_per_burn_m_s: Option<f64>,
         axes: Option<&Bound<'_, PyAny>>,
         axis_max_m_s: Option<BTreeMap<String, f64>>,
         windows_deg: Option<Vec<(f64, f64)>>,
+        windows_utc: Option<Vec<(String, String)>>,
     ) -> PyResult<Self> {
         let axes = axes
             .map(|a| match a.extract::<String>() {
@@ -67,7 +99,22 @@ impl PyLimits {
         let inner = table
             .limits(None)
             .map_err(|(key, problem)| invalid_input(format!("{key}: {problem}")))?;
-        Ok(Self { inner })
+        let limits = Self {
+            inner,
+            windows_utc: windows_utc
+                .unwrap_or_default()
+                .into_iter()
+                .map(|(a, b)| [a, b])
+                .collect(),
+        };
+        // The windows are checked now (epochs, order, overlaps), against their first start; they
+        // are converted when the epoch of the plan is known.
+        if let Some([first, _]) = limits.windows_utc.first() {
+            let reference =
+                Epoch::parse(first).map_err(|e| invalid_input(format!("windows_utc: {e}")))?;
+            limits.at_epoch(Some(reference))?;
+        }
+        Ok(limits)
     }
 
     /// Cap on every burn's |dv| [m/s], or None.
@@ -103,6 +150,16 @@ impl PyLimits {
             .collect()
     }
 
+    /// The time windows [(start, end)] as given, epochs with their time scale; empty when every
+    /// time is open.
+    #[getter]
+    fn windows_utc(&self) -> Vec<(String, String)> {
+        self.windows_utc
+            .iter()
+            .map(|[a, b]| (a.clone(), b.clone()))
+            .collect()
+    }
+
     fn __repr__(&self) -> String {
         let cap = self
             .inner
@@ -118,8 +175,18 @@ impl PyLimits {
             .iter()
             .map(|(a, b)| format!("({a:?}, {b:?})"))
             .collect();
+        let timed = if self.windows_utc.is_empty() {
+            String::new()
+        } else {
+            let w: Vec<String> = self
+                .windows_utc
+                .iter()
+                .map(|[a, b]| format!("('{a}', '{b}')"))
+                .collect();
+            format!(", windows_utc=[{}]", w.join(", "))
+        };
         format!(
-            "Limits(max_dv_per_burn_m_s={cap}, axes='{}', axis_max_m_s={{{}}}, windows_deg=[{}])",
+            "Limits(max_dv_per_burn_m_s={cap}, axes='{}', axis_max_m_s={{{}}}, windows_deg=[{}]{timed})",
             self.axes(),
             caps.join(", "),
             windows.join(", ")

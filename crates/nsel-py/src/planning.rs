@@ -263,7 +263,7 @@ impl PyScenario {
             mu,
             strategy: parse_strategy(strategy)?,
             burn_locations: parse_burn_locations(burn_locations)?,
-            limits: limits.map_or(Limits::NONE, |l| l.inner),
+            limits: limits.map_or(Ok(Limits::NONE), |l| l.at_epoch(epoch))?,
             ..PlanConfig::new(burn_spacing_deg * DEG_TO_RAD, revolutions)
         }
         .with_solver(parse_solver(solver)?);

@@ -95,6 +95,9 @@ def test_a_cap_too_small_names_itself_and_the_least_feasible_cap() -> None:
         ({"axis_max_m_s": {"n": -1.0}}, "axis_max_m_s"),
         ({"windows_deg": [(10.0, 5.0)]}, "windows_deg"),
         ({"windows_deg": [(0.0, 90.0), (45.0, 100.0)]}, "windows_deg"),
+        ({"windows_utc": [("2027-01-02T05:00:00 UTC", "2027-01-02T01:00:00 UTC")]}, "windows_utc"),
+        ({"windows_utc": [("tomorrow", "2027-01-02T01:00:00 UTC")]}, "windows_utc"),
+        ({"windows_utc": [("2027-01-02T00:00:00 UTC", "2027-01-02T01:00:00")]}, "windows_utc"),
     ],
 )
 def test_bad_limits_raise_invalid_input(kwargs: dict[str, object], key: str) -> None:
@@ -105,3 +108,34 @@ def test_bad_limits_raise_invalid_input(kwargs: dict[str, object], key: str) -> 
 def test_free_locations_with_limits_are_refused() -> None:
     with pytest.raises(nsel.InvalidInputError, match="free"):
         example3(burn_locations="free", limits=nsel.Limits(max_dv_per_burn_m_s=0.5))
+
+
+EPOCH = "2027-01-01T00:00:00 UTC"
+HALF_OF_THE_SECOND_ORBIT = ("2027-01-02T00:00:00 UTC", "2027-01-02T12:00:00 UTC")
+
+
+def test_windows_utc_keep_the_burns_in_time_and_cost_more(tmp_path: Path) -> None:
+    text = (SCENARIOS / "example3-general.toml").read_text()
+    text = text.replace("mu_km3_s2", f'epoch = "{EPOCH}"\nmu_km3_s2')
+    text = text.replace("revolutions = 3", 'revolutions = 3\nstrategy = "shooting"')
+    start, end = HALF_OF_THE_SECOND_ORBIT
+    path = tmp_path / "timed.toml"
+    path.write_text(text + f'\n[limits]\nwindows_utc = [["{start}", "{end}"]]\n')
+    from_file = nsel.Scenario.from_file(path).plan()
+    limits = nsel.Limits(windows_utc=[HALF_OF_THE_SECOND_ORBIT])
+    p = example3(limits=limits, epoch=EPOCH, strategy="shooting")
+    assert p.total_dv == pytest.approx(from_file.total_dv, rel=1e-12)
+    # Converted with the plan's epoch: every burn with dv inside the window, as flown.
+    t = p.burn_time[p.dv_magnitude > 0.0]
+    assert t.size > 5 and np.all((t >= 86_400.0) & (t <= 129_600.0))
+    assert p.total_dv > example3(strategy="shooting").total_dv * 1.01
+    assert limits.windows_utc == [HALF_OF_THE_SECOND_ORBIT]
+    assert repr(limits).endswith(f"windows_utc=[('{start}', '{end}')])")
+    # Without an epoch the windows have no time origin.
+    with pytest.raises(nsel.InvalidInputError, match="windows_utc"):
+        example3(limits=limits)
+    # A window that opens nothing the plan reaches names itself.
+    before = nsel.Limits(windows_utc=[("2026-12-31T00:00:00 UTC", "2026-12-31T12:00:00 UTC")])
+    with pytest.raises(nsel.InfeasibleError) as info:
+        example3(limits=before, epoch=EPOCH, strategy="shooting")
+    assert info.value.limit == "windows_utc"

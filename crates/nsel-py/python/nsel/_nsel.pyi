@@ -382,7 +382,8 @@ class Spacecraft:
 @final
 class Limits:
     """Operational limits of the burns (a scenario's [limits] table): per-burn cap, axes, per-axis
-    caps [m/s] and true-longitude windows [deg]."""
+    caps [m/s], true-longitude windows [deg] and time windows (epochs, converted with the plan's
+    epoch)."""
 
     def __new__(
         cls,
@@ -390,6 +391,7 @@ class Limits:
         axes: str | Sequence[str] = "rtn",
         axis_max_m_s: Mapping[str, float] | None = None,
         windows_deg: Sequence[tuple[float, float]] | None = None,
+        windows_utc: Sequence[tuple[str, str]] | None = None,
     ) -> Limits: ...
     @property
     def max_dv_per_burn_m_s(self) -> float | None: ...
@@ -399,6 +401,8 @@ class Limits:
     def axis_max_m_s(self) -> dict[str, float]: ...
     @property
     def windows_deg(self) -> list[tuple[float, float]]: ...
+    @property
+    def windows_utc(self) -> list[tuple[str, str]]: ...
 
 @final
 class Trajectory:
