@@ -32,14 +32,14 @@ pub struct LimitedProblem<const M: usize = 5> {
 }
 
 impl<const M: usize> LimitedProblem<M> {
-    /// The problem `B dv = de` (B: M x 3N, caller's units) under `limits`, with `open` telling
+    /// The problem `B dv = de` (B: M x 3N, caller's units) under `limits`, with `slots` telling
     /// which burns the windows leave open (`None`: all open; see [`Limits::open_slots`]), and the
     /// tolerance of [`ImpulseProblem::with_tolerance`]. With [`Limits::NONE`] and every slot open
     /// the problem is built from B itself, so every result is the unlimited one, bit for bit.
     ///
     /// # Errors
     /// As [`ImpulseProblem::with_tolerance`], and [`Limits::validate`]'s; [`Error::Dimension`]
-    /// if `open` is not one slot per burn; [`Error::Limited`] naming `axes`, `windows_deg` or
+    /// if `slots` is not one slot per burn; [`Error::Limited`] naming `axes`, `windows_deg` or
     /// `windows_utc` when the open burns or the allowed axes cannot move an element that must
     /// change: the axes if they alone (every slot open) cannot, else the time windows if the
     /// longitude windows alone could, else the longitude windows.
@@ -48,11 +48,11 @@ impl<const M: usize> LimitedProblem<M> {
         de: &SVector<f64, M>,
         negligible: &SVector<f64, M>,
         limits: &Limits,
-        open: Option<&OpenSlots>,
+        slots: Option<&OpenSlots>,
     ) -> Result<Self> {
         limits.validate()?;
         let burns = b.ncols() / 3;
-        if let Some(o) = open
+        if let Some(o) = slots
             && o.len() != burns
         {
             return Err(Error::Dimension {
@@ -61,12 +61,11 @@ impl<const M: usize> LimitedProblem<M> {
                 got: o.len(),
             });
         }
-        let open_slots = open;
         let open: Vec<usize> = (0..burns)
-            .filter(|&j| open_slots.is_none_or(|o| o.is_open(j)))
+            .filter(|&j| slots.is_none_or(|o| o.is_open(j)))
             .collect();
         let restricted = open.len() < burns || !limits.axes.is_all();
-        let window_limit = open_slots.map_or("windows_deg", |o| {
+        let window_limit = slots.map_or("windows_deg", |o| {
             window_limit(o, b, de, negligible, limits)
         });
         if !restricted {
