@@ -209,7 +209,9 @@ pub(crate) fn fly_horizon<const M: usize>(
 }
 
 /// The horizon's solution restricted to the burns in `slots`: their dv and cost, and as lower bound
-/// the horizon's less the cost of its other burns.
+/// the horizon's less the cost of its other burns, and never below 0 (a revolution without burns
+/// is certified at 0, not a round-off below it; the revolutions' bounds still sum to at most the
+/// horizon's).
 fn restricted(
     solution: &ImpulseSolution,
     slots: core::ops::Range<usize>,
@@ -223,7 +225,7 @@ fn restricted(
     ImpulseSolution {
         dv,
         cost,
-        lower_bound: solution.lower_bound - (horizon_cost - cost),
+        lower_bound: (solution.lower_bound - (horizon_cost - cost)).max(0.0),
         dual: solution.dual.clone(),
         ..solution.clone()
     }
