@@ -432,3 +432,30 @@ fn examples_are_unchanged_bit_for_bit() {
         assert_eq!(got, bits, "example {k} {strategy:?} {kind:?}");
     }
 }
+
+#[test]
+fn a_phase_plan_takes_its_warm_start_in_the_horizons_first_solve() {
+    use core::ops::ControlFlow;
+    use nsel::plan::{RevolutionReport, TwoBody, plan_with, plan_with_warm_start};
+    fn go(_: &RevolutionReport) -> ControlFlow<()> {
+        ControlFlow::Continue(())
+    }
+    let (initial, target) = relocation(1.0 * DEG);
+    let cfg = PlanConfig::new(5.0 * DEG, 7).with_strategy(Strategy::Shooting);
+    let dynamics = TwoBody { mu: cfg.mu };
+    let cold = plan_with(&initial, &target, &cfg, &dynamics, &mut go).unwrap();
+    // Zero is the cold start, bit for bit.
+    let zero = plan_with_warm_start(&initial, &target, &cfg, &dynamics, [0.0; 6], &mut go).unwrap();
+    assert_eq!(zero.burns, cold.burns);
+    // A phase entry moves the first command, so the iteration changes, and reaches the same
+    // target at the same cost.
+    let warm = [0.0, 0.0, 0.0, 0.0, 0.0, 1e-3];
+    let moved = plan_with_warm_start(&initial, &target, &cfg, &dynamics, warm, &mut go).unwrap();
+    assert_ne!(moved.burns, cold.burns);
+    let phase = target
+        .phase_error(&moved.final_elements, moved.final_time, MU)
+        .unwrap()
+        .unwrap();
+    assert!(phase.abs() < cfg.shooting.tol_elements, "{phase:e}");
+    assert!((moved.total_dv() - cold.total_dv()).abs() <= 1e-6 * cold.total_dv());
+}

@@ -90,13 +90,15 @@ fn a_warm_start_from_a_converged_plan_reaches_the_target_in_one_flight() {
     let dynamics = TwoBody { mu: cfg.mu };
     let cold = plan_with(&init, &target, &cfg, &dynamics, &mut go).unwrap();
     // Zero is the cold start, bit for bit.
-    let zero = plan_with_warm_start(&init, &target, &cfg, &dynamics, [0.0; 5], &mut go).unwrap();
+    let zero = plan_with_warm_start(&init, &target, &cfg, &dynamics, [0.0; 6], &mut go).unwrap();
     assert_eq!(zero.burns, cold.burns);
     // The converged command minus the first error: what the orbit adds to the linear map.
     let first_error = target.error_from(&init.to_nonsingular(MU).unwrap());
     let learned = nalgebra::Vector5::from(cold.revolutions[0].commanded) - first_error;
-    let warm =
-        plan_with_warm_start(&init, &target, &cfg, &dynamics, learned.into(), &mut go).unwrap();
+    let learned = [
+        learned[0], learned[1], learned[2], learned[3], learned[4], 0.0,
+    ];
+    let warm = plan_with_warm_start(&init, &target, &cfg, &dynamics, learned, &mut go).unwrap();
     assert_eq!(cold.revolutions[0].shooting_iterations, 5);
     assert_eq!(warm.revolutions[0].shooting_iterations, 1);
     assert!((warm.total_dv() - cold.total_dv()).abs() <= 1e-9 * cold.total_dv());

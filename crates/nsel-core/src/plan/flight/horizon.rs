@@ -63,7 +63,8 @@ fn residual<const M: usize>(
 /// Flies the revolutions from `revolutions.len()` to `config.revolutions` towards `target` as one
 /// horizon, appending the burns and one report per revolution; `observer` is called after each
 /// revolution is reported. With `M = 6`, `l0` is the target's phase (its mean longitude at
-/// t = 0, rad); with `M = 5` the phase is free and `l0` is `None`.
+/// t = 0, rad); with `M = 5` the phase is free and `l0` is `None`. The first leg of a horizon
+/// from the plan's start commands its error plus `warm` (see [`crate::plan::plan_with_warm_start`]).
 ///
 /// # Errors
 /// As [`crate::plan::plan_with`].
@@ -74,6 +75,7 @@ pub(crate) fn fly_horizon<const M: usize>(
     revolutions: &mut Vec<RevolutionReport>,
     target: &TargetElements,
     l0: Option<f64>,
+    warm: SVector<f64, M>,
     config: &PlanConfig,
     dynamics: &dyn Dynamics,
     observer: &mut dyn FnMut(&RevolutionReport) -> ControlFlow<()>,
@@ -112,7 +114,10 @@ pub(crate) fn fly_horizon<const M: usize>(
             let l_target = l0 + target.elements().mean_motion(mu) * (here.t + horizon.duration());
             wrap_pi(l_target - horizon.free_mean_longitude)
         });
-        let commanded = rows::<M>(&target.error_from(&start), phase);
+        let mut commanded = rows::<M>(&target.error_from(&start), phase);
+        if first == 0 {
+            commanded += warm;
+        }
         // Without a phase target, the phase row is dropped.
         let b = horizon.b.rows(0, M).into_owned();
         // Flies the first `flown` revolutions of the horizon from `from`, keeping each one's end.

@@ -45,6 +45,7 @@ use two_body::{Waypoint, fly, require_perigee};
 use crate::math::wrap_pi;
 use crate::plan::target::TargetElements;
 use crate::{CartesianState, Error, Result};
+use nalgebra::{SVector, Vector5};
 use placement::orbit_placement;
 use shooting::shoot;
 
@@ -97,17 +98,19 @@ pub fn plan_with(
     dynamics: &dyn Dynamics,
     observer: &mut dyn FnMut(&RevolutionReport) -> ControlFlow<()>,
 ) -> Result<Plan> {
-    plan_with_warm_start(initial, target, config, dynamics, [0.0; 5], observer)
+    plan_with_warm_start(initial, target, config, dynamics, [0.0; 6], observer)
 }
 
-/// As [`plan_with`], with the first correction orbit commanding `target - start + warm_start`
-/// (a \[m\], xi, eta, zeta, psi) at its first solve instead of `target - start`. For a plan from
-/// the state of an earlier one to a nearby target: the earlier plan's converged command minus its
-/// own first error ([`RevolutionReport::commanded`] minus [`TargetElements::error_from`] the
-/// start) is what the dynamics add over the orbit (the perturbations, the nonlinearity of the
-/// burns), so shooting starts next to its answer and needs fewer flights. The iteration and its
-/// stopping rule are those of [`plan_with`] (zero is [`plan_with`] exactly). The later orbits,
-/// and the horizon of a target with a mean longitude, start from their own error.
+/// As [`plan_with`], with the first solve commanding `target - start + warm_start` over
+/// (a \[m\], xi, eta, zeta, psi, l \[rad\]) instead of `target - start`: the first correction
+/// orbit's, or with a target with a mean longitude the first solve of its horizon, whose phase
+/// row takes the sixth entry (ignored without a phase target). For a plan from the state of an
+/// earlier one to a nearby target: the earlier plan's converged command minus its own first error
+/// ([`RevolutionReport::commanded`] minus [`TargetElements::error_from`] the start) is what the
+/// dynamics add over the orbit (the perturbations, the nonlinearity of the burns), so shooting
+/// starts next to its answer and needs fewer flights. The iteration and its stopping rule are
+/// those of [`plan_with`] (zero is [`plan_with`] exactly). The later orbits start from their own
+/// error.
 ///
 /// # Errors
 /// As [`plan_with`].
@@ -116,7 +119,7 @@ pub fn plan_with_warm_start(
     target: &TargetElements,
     config: &PlanConfig,
     dynamics: &dyn Dynamics,
-    warm_start: [f64; 5],
+    warm_start: [f64; 6],
     observer: &mut dyn FnMut(&RevolutionReport) -> ControlFlow<()>,
 ) -> Result<Plan> {
     config.validate()?;
@@ -140,6 +143,7 @@ pub fn plan_with_warm_start(
             &mut revolutions,
             target,
             Some(l0),
+            SVector::from(warm_start),
             config,
             dynamics,
             observer,
@@ -150,9 +154,9 @@ pub fn plan_with_warm_start(
         let revolution = revolutions.len();
         let remaining = config.revolutions - revolution;
         let warm = if revolution == 0 {
-            nalgebra::Vector5::from(warm_start)
+            Vector5::from_fn(|i, _| warm_start[i])
         } else {
-            nalgebra::Vector5::zeros()
+            Vector5::zeros()
         };
         let report = match correction_orbit(
             &mut here, &mut leg, revolution, target, config, dynamics, warm,
@@ -167,6 +171,7 @@ pub fn plan_with_warm_start(
                     &mut revolutions,
                     target,
                     None,
+                    SVector::zeros(),
                     config,
                     dynamics,
                     observer,
