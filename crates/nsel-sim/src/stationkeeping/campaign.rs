@@ -4,8 +4,9 @@ use core::f64::consts::TAU;
 use core::ops::ControlFlow;
 
 use nalgebra::Vector5;
-use nsel_core::plan::{Plan, PlanConfig, Strategy, plan_with_warm_start};
-use nsel_core::{CartesianState, FrameVector, Inertial};
+use nsel_core::kepler::mean_longitude;
+use nsel_core::plan::{Plan, PlanConfig, Strategy, TargetElements, plan_with_warm_start};
+use nsel_core::{CartesianState, FrameVector, Inertial, NonsingularElements};
 
 use super::mean::{LongitudeFit, Point, SIDEREAL_DAY_S, mean_elements};
 use super::strategy::{
@@ -17,7 +18,7 @@ use crate::constants::MU_EARTH;
 use crate::earth::{EarthOrientation, InterpolatedOrientation};
 use crate::interpolation::Evaluation;
 use crate::propagator::{ForceSelection, Perturbed, PerturbedFlight, Sample, Sampler};
-use crate::{Error, Result};
+use crate::{Error, Result, wrap_pi};
 
 /// Burns of the optimal plan below this magnitude are numerically zero and not flown, m/s.
 const MIN_BURN_M_S: f64 = 1e-7;
@@ -232,9 +233,8 @@ pub fn station_keep(
         let here = state.to_nonsingular(mu)?;
         // Both plans start shooting next to their answer (`plan_with_warm_start`): the command
         // is the target minus the start plus what the orbit adds on its own.
-        let plan_for = |target: &MeanTarget, warm: [f64; 5]| -> Result<Plan> {
-            let elements = osculating_target(&free, target, &orientation)?;
-            plan_with_warm_start(&state, &elements, &config, &flight, warm, &mut |_| {
+        let plan_for = |target: &TargetElements, warm: [f64; 6]| -> Result<Plan> {
+            plan_with_warm_start(&state, target, &config, &flight, warm, &mut |_| {
                 ControlFlow::Continue(())
             })
             .map_err(|source| Error::Planning {
@@ -242,8 +242,13 @@ pub fn station_keep(
                 source,
             })
         };
-        // A first plan with the burns' longitude shift estimated, then the plan with the shift
-        // its burns make (the shift moves little between the two: its lever is a day in 14).
+        let osculating =
+            |target: &MeanTarget| osculating_target(&free, target, &orientation, t_start, mu);
+        // A first plan over the five elements, its phase free, with the burns' longitude shift
+        // estimated; then the flown plan over the six elements, its phase target the shift the
+        // first one's burns make (`BoxStrategy::target`), which it reaches on the flown orbit, so
+        // the dead-beat aim holds for the burns flown. The shift is the first plan's own (free)
+        // phase: a shift forced otherwise costs in-track dv (+40% E-W with the estimate's).
         // The first one starts from the free drift over the orbit, the prediction's (its command
         // is the change of mean elements, target minus the free drift's osculating elements).
         let osc = &free.osculating;
@@ -253,9 +258,10 @@ pub fn station_keep(
             here.eta - osc.eta,
             here.zeta - osc.zeta,
             here.psi - osc.psi,
+            0.0,
         ];
         let first = plan_for(
-            &strategy.target(&free, t_end, mu, &orientation, None),
+            &osculating(&strategy.target(&free, t_end, mu, &orientation, None))?.without_phase(),
             drift,
         )?;
         let v = free.at_burns.a * start.mean_motion(mu);
@@ -267,10 +273,18 @@ pub fn station_keep(
         let shift = longitude_shift(&burns, first.final_time, free.at_burns.a, v);
         let target = strategy.target(&free, t_end, mu, &orientation, Some(shift));
         // The second one from what the first one's converged command adds to its error: the
-        // drift over the orbit and the nonlinearity of nearly the same burns.
+        // drift over the orbit and the nonlinearity of nearly the same burns, and in the phase
+        // row the same two ([`phase_warm_start`]).
         let learned =
             Vector5::from(first.revolutions[0].commanded) - first.target.error_from(&here);
-        let plan = plan_for(&target, learned.into())?;
+        let elements = osculating(&target)?;
+        let phase = phase_warm_start(&here, &free, &elements, t_start, &first, mu)?;
+        let plan = plan_for(
+            &elements,
+            [
+                learned[0], learned[1], learned[2], learned[3], learned[4], phase,
+            ],
+        )?;
         let first_maneuver = campaign.maneuvers.len();
         for burn in plan.burns.iter().filter(|b| b.magnitude() > MIN_BURN_M_S) {
             let magnitude = burn.magnitude();
@@ -325,6 +339,34 @@ pub fn station_keep(
         }
     }
     Ok(campaign)
+}
+
+/// The phase row's warm start of the six-element plan to `target` (mean longitude at the plan's
+/// start `t_start`, TT s since J2000) from `here`, the start's osculating elements, rad: what the
+/// orbit adds on its own, the free drift's mean longitude at `t_b` less the one the horizon's
+/// phase row predicts (the start's Kepler orbit at the same true longitude one turn on, the
+/// target moved to `t_b`), and what the burns of `first`, the five-element plan of nearly the
+/// same burns, add beyond the linear map (their phase error against `target`).
+///
+/// # Errors
+/// Invalid elements.
+fn phase_warm_start(
+    here: &NonsingularElements,
+    free: &FreeDrift,
+    target: &TargetElements,
+    t_start: f64,
+    first: &Plan,
+    mu: f64,
+) -> Result<f64> {
+    let kepler = mean_longitude(&here.with_lambda(here.lambda + TAU))?;
+    let t_kepler = (kepler - mean_longitude(here)?) / here.mean_motion(mu);
+    let late = free.at_burns.t_tt_j2000_s - t_start - t_kepler;
+    let drift =
+        target.elements().mean_motion(mu) * late + kepler - mean_longitude(&free.osculating)?;
+    let burns = target
+        .phase_error(&first.final_elements, first.final_time, mu)?
+        .unwrap_or(0.0);
+    Ok(wrap_pi(drift) - burns)
 }
 
 /// The free drift of a cycle: coasted to the end of the first orbit (where the plan ends), then

@@ -9,10 +9,11 @@
 //! 2. **Choose** the mean elements after the burns with the classical box strategy ([`strategy`]:
 //!    drift parabola, inclination vector across the circle, Sun-pointing perigee), and turn them
 //!    into the osculating target of the planning orbit.
-//! 3. **Plan** the burns over the first orbit with nsel's optimal SOCP over the five elements
-//!    (a, xi, eta, zeta, psi), shooting on the perturbed trajectory through the core's
-//!    [`nsel_core::plan::Dynamics`] seam ([`crate::propagator::PerturbedFlight`]), so the plan
-//!    reaches its target on the flown orbit.
+//! 3. **Plan** the burns over the first orbit with nsel's optimal SOCP over the six elements
+//!    (a, xi, eta, zeta, psi and the mean longitude), shooting on the perturbed trajectory through
+//!    the core's [`nsel_core::plan::Dynamics`] seam ([`crate::propagator::PerturbedFlight`]), so
+//!    the plan reaches its target on the flown orbit; a first five-element plan gives the
+//!    longitude shift its burns make, the mean-longitude target.
 //! 4. **Execute** the burns at their epochs under the perturbed model and coast to the cycle's
 //!    end, sampling the flown trajectory every `sample_step_s` (at most 10 minutes) for the box.
 //!

@@ -12,9 +12,10 @@
 //!   after the burns is `D = D_free + (L_s - L_end - S) / tau`, `tau = t_end - t_b`, with `L_end`
 //!   the free drift's own mean longitude at `t_end` (its daily mean, which holds the luni-solar
 //!   fortnightly terms that no parabola follows), `D_free` its fitted drift rate at `t_b` and `S`
-//!   the change of mean longitude at `t_b` that the burns make ([`longitude_shift`]; first
-//!   estimated as burns acting half an orbit before `t_b`). The change of mean semi-major axis is `da = -(2 a / 3 n) (D - D_free)`
-//!   (from `n = sqrt(mu / a^3)`).
+//!   the change of mean longitude at `t_b` that the burns make ([`longitude_shift`] of a first
+//!   plan; first estimated as burns acting half an orbit before `t_b`). The change of mean
+//!   semi-major axis is `da = -(2 a / 3 n) (D - D_free)` (from `n = sqrt(mu / a^3)`), and `S` is
+//!   the target's sixth element, so the flown burns make the shift the aim assumed.
 //! * **Inclination** (Soop Sec 7.2): the mean inclination vector after the burns is the negative
 //!   of half the free drift over the rest of the cycle, so that the luni-solar drift carries it
 //!   across the origin and it ends where it started, mirrored.
@@ -27,11 +28,20 @@
 //! The targets are mean elements. [`osculating_target`] turns them into the osculating elements
 //! at the end of the planning orbit that the planner aims at: the free drift's osculating
 //! elements there, plus the change of mean elements (the short-period terms of the controlled and
-//! of the free trajectory agree to first order in the change). That is the one place where a
-//! target of mean longitude (a sixth row of the planner) would be added.
+//! of the free trajectory agree to first order in the change). The mean longitude is the sixth
+//! element, by the same rule: the free drift's osculating mean longitude at `t_b` plus `S`, given
+//! to the planner as a virtual satellite on the target orbit
+//! ([`TargetElements::with_mean_longitude`]) whose mean longitude at the plan's start (its t = 0,
+//! the cycle's start, not `t_b`) is that value moved back along its own Kepler orbit. The plan is
+//! then one six-row SOCP (nsel-core's phase control), shot on the flown orbit to the mean
+//! longitude too, so the longitude the cycle starts its drift from is the planned one, not an
+//! estimate. `S` is the shift of a first, five-element plan's burns (its phase is free): the
+//! cheapest, since a shift forced elsewhere costs in-track dv (the half-orbit estimate as the
+//! target costs 40% more E-W dv).
 
 use nalgebra::Vector3;
 use nsel_core::NonsingularElements;
+use nsel_core::kepler::mean_longitude;
 use nsel_core::plan::TargetElements;
 
 use super::mean::{LongitudeFit, MeanElements, SIDEREAL_DAY_S};
@@ -62,6 +72,9 @@ pub struct MeanTarget {
     pub da: f64,
     /// Mean drift rate after the burns, rad/s.
     pub drift_rate: f64,
+    /// Change of the mean longitude at `t_b` from the free drift's, rad: the `S` of the
+    /// dead-beat aim, planned as the sixth element.
+    pub longitude_shift: f64,
     /// Mean eccentricity vector after the burns (true of date).
     pub e_vector: [f64; 2],
     /// Mean inclination vector after the burns (true of date).
@@ -111,11 +124,13 @@ impl BoxStrategy {
         // The free drift's own mean longitude at the cycle's end (not the parabola's: the
         // luni-solar fortnightly terms do not follow it).
         let (l_end, d_free) = (free.at_end.longitude_offset, fit.rate_at(t_b));
-        let drift_rate = d_free
-            + match shift {
-                Some(shift) => (entry - l_end - shift) / tau,
-                None => (entry - l_end) / (tau + 0.5 * SIDEREAL_DAY_S),
-            };
+        let (drift_rate, longitude_shift) = match shift {
+            Some(shift) => (d_free + (entry - l_end - shift) / tau, shift),
+            None => {
+                let change = (entry - l_end) / (tau + 0.5 * SIDEREAL_DAY_S);
+                (d_free + change, change * 0.5 * SIDEREAL_DAY_S)
+            }
+        };
         let a = free.at_burns.a;
         let n = (mu / (a * a * a)).sqrt();
         let da = -(2.0 * a / (3.0 * n)) * (drift_rate - d_free);
@@ -128,6 +143,7 @@ impl BoxStrategy {
         MeanTarget {
             da,
             drift_rate,
+            longitude_shift,
             e_vector: [
                 self.eccentricity_radius * sun.cos() - de[0],
                 self.eccentricity_radius * sun.sin() - de[1],
@@ -158,7 +174,10 @@ pub fn sun_right_ascension(t: f64, orientation: &EarthOrientation) -> f64 {
 
 /// The osculating EME2000 target at the end of the planning orbit for the mean target `target`:
 /// the free drift's osculating elements there plus the change of mean elements, the true-of-date
-/// changes of the e and i vectors rotated to EME2000 (see the module's documentation).
+/// changes of the e and i vectors rotated to EME2000, and as phase the free drift's osculating
+/// mean longitude at `t_b` plus `target.longitude_shift`, given as the target's mean longitude at
+/// the plan's start `t_start` (TT s since J2000) on its own Kepler orbit (`mu`, m^3/s^2; see the
+/// module's documentation).
 ///
 /// # Errors
 /// [`Error::Core`] if the elements leave their domain.
@@ -166,6 +185,8 @@ pub fn osculating_target(
     free: &FreeDrift,
     target: &MeanTarget,
     orientation: &EarthOrientation,
+    t_start: f64,
+    mu: f64,
 ) -> Result<TargetElements> {
     let osc = &free.osculating;
     let (to_true, _) = orientation.precession_nutation(free.at_burns.t_tt_j2000_s);
@@ -197,13 +218,18 @@ pub fn osculating_target(
             reason: "the target orbit must be prograde",
         });
     }
-    Ok(TargetElements::from_nonsingular(
+    let elements = TargetElements::from_nonsingular(
         osc.a + target.da,
         osc.xi + de.y,
         osc.eta + de.x,
         w.x / (2.0 * cos_half),
         -w.y / (2.0 * cos_half),
-    )?)
+    )?;
+    // The plan's t = 0 is `t_start`: the virtual satellite's mean longitude there is the one at
+    // `t_b` moved back along its own orbit.
+    let at_burns = mean_longitude(osc)? + target.longitude_shift;
+    let back = elements.elements().mean_motion(mu) * (free.at_burns.t_tt_j2000_s - t_start);
+    Ok(elements.with_mean_longitude(at_burns - back)?)
 }
 
 #[cfg(test)]
@@ -249,11 +275,19 @@ mod tests {
         let same = MeanTarget {
             da: 0.0,
             drift_rate: 0.0,
+            longitude_shift: 0.0,
             e_vector: mean.e_vector,
             i_vector: mean.i_vector,
         };
-        let t = osculating_target(&free, &same, &EarthOrientation::default()).unwrap();
+        let (t_start, mu) = (mean.t_tt_j2000_s - 86_000.0, crate::constants::MU_EARTH);
+        let t = osculating_target(&free, &same, &EarthOrientation::default(), t_start, mu).unwrap();
         let e = t.elements();
+        // The virtual satellite is where the free drift is at t_b.
+        let phase = t.mean_longitude_at(86_000.0, mu).unwrap();
+        assert!(
+            (phase - mean_longitude(&osc).unwrap()).abs() < 1e-12,
+            "{phase}"
+        );
         for (x, y) in [
             (e.a, osc.a),
             (e.xi * 1e8, osc.xi * 1e8),
