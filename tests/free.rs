@@ -3,7 +3,7 @@
 use nalgebra::Vector5;
 use nsel_core::plan::examples::paper_example;
 use nsel_core::plan::{
-    BurnLocations, FreeOptions, ImpulseProblem, PlanConfig, SolverOptions, Strategy,
+    BurnLocations, FreeOptions, FreeSolution, ImpulseProblem, PlanConfig, SolverOptions, Strategy,
     control_matrix, plan, solve, solve_free,
 };
 use nsel_core::{CartesianState, MU_EARTH, NonsingularElements};
@@ -13,6 +13,26 @@ fn first_orbit(k: u32) -> (NonsingularElements, Vector5<f64>, f64) {
     let start = ex.initial.to_nonsingular().unwrap();
     let de = ex.target_elements().unwrap().error_from(&start);
     (start, de, ex.burn_spacing)
+}
+
+/// The free-location solve of the first orbit from `start` with the default options of `spacing`
+/// and the row tolerance `negligible`.
+fn free_orbit(
+    start: &NonsingularElements,
+    de: &Vector5<f64>,
+    negligible: &Vector5<f64>,
+    spacing: f64,
+) -> FreeSolution {
+    solve_free(
+        start,
+        de,
+        negligible,
+        MU_EARTH,
+        &FreeOptions::new(spacing),
+        &SolverOptions::default(),
+        None,
+    )
+    .unwrap()
 }
 
 fn grid_cost(start: &NonsingularElements, de: &Vector5<f64>, n: usize) -> f64 {
@@ -26,16 +46,7 @@ fn grid_cost(start: &NonsingularElements, de: &Vector5<f64>, n: usize) -> f64 {
 #[test]
 fn example3_first_orbit_free_beats_the_fine_grid_and_is_certified() {
     let (start, de, spacing) = first_orbit(3);
-    let free = solve_free(
-        &start,
-        &de,
-        &Vector5::zeros(),
-        MU_EARTH,
-        &FreeOptions::new(spacing),
-        &SolverOptions::default(),
-        None,
-    )
-    .unwrap();
+    let free = free_orbit(&start, &de, &Vector5::zeros(), spacing);
     let s = &free.solution;
     let grid = grid_cost(&start, &de, 3600);
     eprintln!(
@@ -59,16 +70,7 @@ fn example3_first_orbit_free_beats_the_fine_grid_and_is_certified() {
 #[test]
 fn example3_fine_grid_lies_between_free_and_coarser_grid() {
     let (start, de, spacing) = first_orbit(3);
-    let free = solve_free(
-        &start,
-        &de,
-        &Vector5::zeros(),
-        MU_EARTH,
-        &FreeOptions::new(spacing),
-        &SolverOptions::default(),
-        None,
-    )
-    .unwrap();
+    let free = free_orbit(&start, &de, &Vector5::zeros(), spacing);
     let (n3600, n36000) = (grid_cost(&start, &de, 3600), grid_cost(&start, &de, 36000));
     eprintln!(
         "free {} 36000 {} 3600 {}",
@@ -83,16 +85,12 @@ fn example3_fine_grid_lies_between_free_and_coarser_grid() {
 #[test]
 fn example2_first_orbit_free_burns_at_the_apsides() {
     let (start, de, spacing) = first_orbit(2);
-    let free = solve_free(
+    let free = free_orbit(
         &start,
         &de,
         &Vector5::new(1.0, 1e-9, 1e-9, 1e-9, 1e-9),
-        MU_EARTH,
-        &FreeOptions::new(spacing),
-        &SolverOptions::default(),
-        None,
-    )
-    .unwrap();
+        spacing,
+    );
     let degrees: Vec<f64> = free.longitudes.iter().map(|l| l.to_degrees()).collect();
     eprintln!(
         "{degrees:?} {} {}",
@@ -159,16 +157,7 @@ fn free_never_costs_more_than_the_grid_it_starts_from() {
             None,
         )
         .unwrap();
-        let free = solve_free(
-            &start,
-            &de,
-            &tol,
-            MU_EARTH,
-            &FreeOptions::new(spacing),
-            &SolverOptions::default(),
-            None,
-        )
-        .unwrap();
+        let free = free_orbit(&start, &de, &tol, spacing);
         let active = grid
             .dv
             .iter()

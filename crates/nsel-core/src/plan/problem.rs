@@ -111,6 +111,21 @@ pub struct ImpulseSolution {
 }
 
 impl ImpulseSolution {
+    /// No burns at all over `burns` burns and `rows` rows (those in `dropped` left out): cost 0,
+    /// certified by the dual p = 0.
+    pub fn zero(burns: usize, rows: usize, dropped: RowSet) -> Self {
+        Self {
+            dv: alloc::vec![[0.0; 3]; burns],
+            cost: 0.0,
+            lower_bound: 0.0,
+            dual: alloc::vec![0.0; rows],
+            constraint_residual: 0.0,
+            status: SolverStatus::Solved,
+            iterations: 0,
+            dropped,
+        }
+    }
+
     /// Duality gap cost - lower bound, m/s.
     pub fn gap(&self) -> f64 {
         self.cost - self.lower_bound
@@ -373,16 +388,7 @@ impl<const M: usize> ImpulseProblem<M> {
 
     /// The solution of a trivial problem (de = 0): no burns, zero cost, certified by p = 0.
     pub fn zero_solution(&self) -> ImpulseSolution {
-        ImpulseSolution {
-            dv: alloc::vec![[0.0; 3]; self.burns()],
-            cost: 0.0,
-            lower_bound: 0.0,
-            dual: alloc::vec![0.0; M],
-            constraint_residual: 0.0,
-            status: SolverStatus::Solved,
-            iterations: 0,
-            dropped: self.dropped,
-        }
+        ImpulseSolution::zero(self.burns(), M, self.dropped)
     }
 
     /// The SOCP in conic form. Variables are (t_1, v_1, ..., t_N, v_N), 4 per burn; the first

@@ -43,26 +43,34 @@ impl Strategy {
     }
 }
 
-impl fmt::Display for Strategy {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.as_str())
-    }
+/// `Display` and `FromStr` of a named setting through its `ALL` and `as_str`: the names of
+/// scenario files, the CLI and Python, parsed in one place.
+macro_rules! by_name {
+    ($ty:ty, $what:literal, $expected:literal) => {
+        impl fmt::Display for $ty {
+            fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str(self.as_str())
+            }
+        }
+
+        impl FromStr for $ty {
+            type Err = Error;
+            /// # Errors
+            /// [`Error::UnknownName`] for a name not in `NAMES`.
+            fn from_str(name: &str) -> Result<Self> {
+                Self::ALL
+                    .into_iter()
+                    .find(|s| s.as_str() == name)
+                    .ok_or(Error::UnknownName {
+                        what: $what,
+                        expected: $expected,
+                    })
+            }
+        }
+    };
 }
 
-impl FromStr for Strategy {
-    type Err = Error;
-    /// # Errors
-    /// [`Error::UnknownName`] for a name not in [`Strategy::NAMES`].
-    fn from_str(name: &str) -> Result<Self> {
-        Self::ALL
-            .into_iter()
-            .find(|s| s.as_str() == name)
-            .ok_or(Error::UnknownName {
-                what: "strategy",
-                expected: "\"feedback\" or \"shooting\"",
-            })
-    }
-}
+by_name!(Strategy, "strategy", "\"feedback\" or \"shooting\"");
 
 /// Where each correction orbit may place its burns: on the grid of Eq (95) or free
 /// ([`crate::plan::free`]).
@@ -98,26 +106,7 @@ impl BurnLocations {
     }
 }
 
-impl fmt::Display for BurnLocations {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.as_str())
-    }
-}
-
-impl FromStr for BurnLocations {
-    type Err = Error;
-    /// # Errors
-    /// [`Error::UnknownName`] for a name not in [`BurnLocations::NAMES`].
-    fn from_str(name: &str) -> Result<Self> {
-        Self::ALL
-            .into_iter()
-            .find(|s| s.as_str() == name)
-            .ok_or(Error::UnknownName {
-                what: "burn locations",
-                expected: "\"grid\" or \"free\"",
-            })
-    }
-}
+by_name!(BurnLocations, "burn locations", "\"grid\" or \"free\"");
 
 /// Stopping rule of the shooting iteration.
 #[derive(Debug, Clone, Copy, PartialEq)]

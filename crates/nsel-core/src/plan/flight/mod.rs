@@ -247,13 +247,14 @@ pub(crate) fn coast(
     let mu = config.mu;
     let lambda0 = unwrapped_elements(here, mu)?.lambda;
     let longitudes = crate::plan::control::burn_longitudes(lambda0, config.burn_spacing)?;
-    let dv = alloc::vec![[0.0; 3]; longitudes.len()];
+    let solution =
+        crate::plan::ImpulseSolution::zero(longitudes.len(), 5, crate::plan::RowSet::EMPTY);
     leg.clear();
     let end = fly(
         here,
         revolution,
         &longitudes,
-        &dv,
+        &solution.dv,
         dynamics,
         mu,
         config.min_radius,
@@ -264,16 +265,7 @@ pub(crate) fn coast(
         revolution,
         t_start: here.t,
         commanded: [0.0; 5],
-        solution: crate::plan::ImpulseSolution {
-            dv,
-            cost: 0.0,
-            lower_bound: 0.0,
-            dual: alloc::vec![0.0; 5],
-            constraint_residual: 0.0,
-            status: crate::SolverStatus::Solved,
-            iterations: 0,
-            dropped: crate::plan::RowSet::EMPTY,
-        },
+        solution,
         shooting_iterations: 0,
         residual: target.error_from(&unwrapped_elements(&end, mu)?).into(),
         burn_locations: config.burn_locations,
