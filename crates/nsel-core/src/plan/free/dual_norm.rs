@@ -3,13 +3,11 @@
 //! maximum over the continuum (see the module docs of [`super`]).
 
 use alloc::vec::Vec;
-use core::f64::consts::TAU;
 
 use nalgebra::Vector5;
 
-use super::trig::{SAMPLES, TrigPoly};
-use crate::NonsingularElements;
-use crate::plan::control::control_block_unchecked;
+use super::control_poly::ControlPoly;
+use super::trig::{Harmonics, Lattice, TrigPoly};
 
 /// Newton steps on `q' = 0` per maximum (each halves the bracket at worst).
 const NEWTON_STEPS: usize = 100;
@@ -20,6 +18,31 @@ const ROUNDING: f64 = 1e-13;
 const MIN_HALF_WIDTH: f64 = 1e-9;
 /// Most cells examined by one certificate.
 const MAX_CELLS: usize = 1_000_000;
+
+/// The scan of one orbit `[lo, lo + 2 pi)` in equal cells: the points and the cell midpoints
+/// with their harmonics, and `W = w^2` at the points, tabulated once for every dual of an
+/// exchange.
+#[derive(Debug, Clone)]
+pub(super) struct Scan {
+    points: Lattice,
+    midpoints: Lattice,
+    weight: Vec<f64>,
+}
+
+impl Scan {
+    /// The scan of `cells >= 1` cells from `lo` for the orbit of `control`.
+    pub(super) fn new(control: &ControlPoly, lo: f64, cells: usize) -> Self {
+        let points = Lattice::new(lo, cells, 0.0);
+        let weight = (0..cells)
+            .map(|k| control.weight().value_with(points.harmonics(k)))
+            .collect();
+        Self {
+            midpoints: Lattice::new(lo, cells, 0.5),
+            points,
+            weight,
+        }
+    }
+}
 
 /// `q(l) = g(l)^2 = Q(l) / W(l)` for one dual p (caller's units) at frozen elements.
 #[derive(Debug, Clone, Copy)]
@@ -42,55 +65,50 @@ pub(super) enum Certificate {
 }
 
 impl DualNorm {
-    /// The polynomials for dual `p` at `elements` (validated), from [`SAMPLES`] evaluations of B.
-    pub(super) fn new(elements: &NonsingularElements, p: &Vector5<f64>, mu: f64) -> Self {
-        let slr = elements.semi_latus_rectum();
-        let mut q = [0.0; SAMPLES];
-        let mut w = [0.0; SAMPLES];
-        for ((l, qs), ws) in TrigPoly::nodes().into_iter().zip(&mut q).zip(&mut w) {
-            let ratio = slr / elements.radius_at(l);
-            *ws = ratio * ratio;
-            *qs = *ws * (control_block_unchecked(elements, l, mu).transpose() * p).norm_squared();
-        }
+    /// The dual norm of `p` on the orbit of `control`.
+    pub(super) fn new(control: &ControlPoly, p: &Vector5<f64>) -> Self {
         Self {
-            q: TrigPoly::from_samples(&q),
-            w: TrigPoly::from_samples(&w),
+            q: control.dual_norm_numerator(p),
+            w: *control.weight(),
         }
     }
 
     /// `g(l)^2`.
     pub(super) fn value(&self, l: f64) -> f64 {
-        self.q.value(l) / self.w.value(l)
+        let h = Harmonics::at(l);
+        self.q.value_with(&h) / self.w.value_with(&h)
     }
 
     /// `(q', q'')` at `l`.
     fn slope_curvature(&self, l: f64) -> (f64, f64) {
-        let [q, q1, q2, _] = self.q.derivatives(l);
-        let [w, w1, w2, _] = self.w.derivatives(l);
+        let h = Harmonics::at(l);
+        let [q, q1, q2, _] = self.q.derivatives_with(&h);
+        let [w, w1, w2, _] = self.w.derivatives_with(&h);
         let num = q1 * w - q * w1;
         let slope = num / (w * w);
         let curvature = (q2 * w - q * w2) / (w * w) - 2.0 * w1 * num / (w * w * w);
         (slope, curvature)
     }
 
-    /// The local maxima of g over `[lo, lo + 2 pi)`: a scan of `cells` equal steps, then each
-    /// scan peak refined by Newton's method on `q' = 0`, safeguarded by bisection within the
-    /// peak's two cells. Returns `(l, g(l))`, in increasing l.
-    pub(super) fn maxima(&self, lo: f64, cells: usize) -> Vec<(f64, f64)> {
-        let step = TAU / cells as f64;
-        let scan: Vec<f64> = (0..cells)
-            .map(|k| self.value(lo + step * k as f64))
+    /// The local maxima of g over the orbit of `scan`: each peak of the scan refined by
+    /// Newton's method on `q' = 0`, safeguarded by bisection within the peak's two cells.
+    /// Returns `(l, g(l))`, in increasing l.
+    pub(super) fn maxima(&self, scan: &Scan) -> Vec<(f64, f64)> {
+        let points = &scan.points;
+        let (cells, step) = (points.len(), points.step());
+        let values: Vec<f64> = (0..cells)
+            .map(|k| self.q.value_with(points.harmonics(k)) / scan.weight[k])
             .collect();
         let mut out = Vec::new();
         for k in 0..cells {
-            let (before, after) = (scan[(k + cells - 1) % cells], scan[(k + 1) % cells]);
+            let (before, after) = (values[(k + cells - 1) % cells], values[(k + 1) % cells]);
             // Ties go to the first point of a plateau.
-            if scan[k] <= before || scan[k] < after {
+            if values[k] <= before || values[k] < after {
                 continue;
             }
-            let centre = lo + step * k as f64;
+            let centre = points.longitude(k);
             let l = self.refine(centre - step, centre, centre + step);
-            let g2 = self.value(l).max(scan[k]);
+            let g2 = self.value(l).max(values[k]);
             out.push((l, crate::math::sqrt(g2)));
         }
         out
@@ -125,33 +143,51 @@ impl DualNorm {
         if self.value(x) >= best { x } else { x0 }
     }
 
-    /// Whether `g <= c` over the whole orbit, checked rigorously on `cells` equal cells of
-    /// `[lo, lo + 2 pi)`, split as needed (see the module docs of [`super`]).
-    pub(super) fn certify(&self, c: f64, lo: f64, cells: usize) -> Certificate {
+    /// Whether `g <= c` over the whole orbit of `scan`, checked rigorously on its cells, each
+    /// split as needed (see the module docs of [`super`]).
+    pub(super) fn certify(&self, c: f64, scan: &Scan) -> Certificate {
         let f = self.q.minus_scaled(c * c, &self.w);
         let fourth = f.derivative_bound(4);
         let rounding = ROUNDING * (self.q.derivative_bound(0) + c * c * self.w.derivative_bound(0));
-        let half = 0.5 * TAU / cells as f64;
-        let mut stack: Vec<(f64, f64)> = (0..cells)
-            .map(|k| (lo + half * (2 * k + 1) as f64, half))
-            .collect();
+        let midpoints = &scan.midpoints;
+        let half = 0.5 * midpoints.step();
+        // The bound of F_c on the cell |l - m| <= h from its derivatives d at m. The half-width
+        // is widened by a few ulps of m: the cells' ends are rounded.
+        let exceeds = |d: &[f64; 4], m: f64, h: f64| {
+            let h = h + 4.0 * f64::EPSILON * (1.0 + m.abs());
+            cubic_max(d, h) + fourth * h * h * h * h / 24.0 + rounding > 0.0
+        };
         let mut examined = 0;
-        while let Some((m, h)) = stack.pop() {
-            examined += 1;
-            let d = f.derivatives(m);
+        let mut stack: Vec<(f64, f64)> = Vec::new();
+        for k in 0..midpoints.len() {
+            let m = midpoints.longitude(k);
+            let d = f.derivatives_with(midpoints.harmonics(k));
             if d[0] > rounding {
                 return Certificate::Violated(m);
             }
-            let bound = cubic_max(&d, h) + fourth * h * h * h * h / 24.0 + rounding;
-            if bound <= 0.0 {
+            examined += 1;
+            if !exceeds(&d, m, half) {
                 continue;
             }
-            if h < MIN_HALF_WIDTH || examined >= MAX_CELLS {
-                return Certificate::Unresolved(m);
+            // Only the cells next to a maximum of g near c come here: split them until each
+            // part is bounded.
+            stack.push((m, half));
+            while let Some((m, h)) = stack.pop() {
+                if h < MIN_HALF_WIDTH || examined >= MAX_CELLS {
+                    return Certificate::Unresolved(m);
+                }
+                let h = 0.5 * h;
+                for part in [m - h, m + h] {
+                    examined += 1;
+                    let d = f.derivatives(part);
+                    if d[0] > rounding {
+                        return Certificate::Violated(part);
+                    }
+                    if exceeds(&d, part, h) {
+                        stack.push((part, h));
+                    }
+                }
             }
-            let h = 0.5 * h;
-            stack.push((m - h, h));
-            stack.push((m + h, h));
         }
         Certificate::Holds
     }
@@ -191,9 +227,12 @@ fn cubic_max(d: &[f64; 4], h: f64) -> f64 {
 
 #[cfg(test)]
 mod tests {
+    use core::f64::consts::TAU;
+
     use super::*;
+    use crate::plan::control::control_block_unchecked;
     use crate::plan::examples::paper_example;
-    use crate::{ClassicalElements, MU_EARTH};
+    use crate::{ClassicalElements, MU_EARTH, NonsingularElements};
 
     fn example3() -> NonsingularElements {
         paper_example(3).unwrap().initial.to_nonsingular().unwrap()
@@ -203,7 +242,7 @@ mod tests {
     fn the_polynomial_ratio_is_the_dual_norm() {
         let n = example3();
         let p = Vector5::new(3e-4, 2e3, -1e3, 5e3, 4e2);
-        let norm = DualNorm::new(&n, &p, MU_EARTH);
+        let norm = DualNorm::new(&ControlPoly::new(&n, MU_EARTH), &p);
         for l in [0.123, 1.0, 2.9, 4.4, 6.1] {
             let direct = (control_block_unchecked(&n, l, MU_EARTH).transpose() * p).norm_squared();
             assert!((norm.value(l) - direct).abs() <= 1e-13 * direct, "{l}");
@@ -217,8 +256,10 @@ mod tests {
             .to_nonsingular()
             .unwrap();
         let p = Vector5::new(1e-4, 3e3, 1e3, -2e3, 6e3);
-        let norm = DualNorm::new(&n, &p, MU_EARTH);
-        let maxima = norm.maxima(0.0, 72);
+        let control = ControlPoly::new(&n, MU_EARTH);
+        let norm = DualNorm::new(&control, &p);
+        let scan = Scan::new(&control, 0.0, 72);
+        let maxima = norm.maxima(&scan);
         assert!(!maxima.is_empty());
         let top = maxima.iter().map(|m| m.1).fold(0.0, f64::max);
         for &(l, g) in &maxima {
@@ -233,12 +274,9 @@ mod tests {
             .sqrt();
         assert!(dense <= top * (1.0 + 1e-15), "{dense} {top}");
         assert!(dense >= top * (1.0 - 1e-10));
-        assert_eq!(
-            norm.certify(top * (1.0 + 1e-11), 0.0, 72),
-            Certificate::Holds
-        );
+        assert_eq!(norm.certify(top * (1.0 + 1e-11), &scan), Certificate::Holds);
         assert!(matches!(
-            norm.certify(top * (1.0 - 1e-9), 0.0, 72),
+            norm.certify(top * (1.0 - 1e-9), &scan),
             Certificate::Violated(_)
         ));
     }

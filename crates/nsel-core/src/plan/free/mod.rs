@@ -8,8 +8,14 @@
 //!
 //! # The exchange method ([`solve_free`])
 //! 1. Solve the grid problem of the configured spacing with the structured solver; its active
-//!    burns and its dual p start the exchange.
-//! 2. Find every local maximum of g for p: a scan of [`FreeOptions::scan_cells`] equal cells, then
+//!    burns and its dual p start the exchange. Then Newton's method on the optimality conditions
+//!    with one burn per maximum of g near 1 (the local reduction, [`reduction`]) moves them to
+//!    the continuous optimum in a few steps, where the exchange's rounds converge only linearly.
+//!    Its burns and dual are certified by [`ImpulseProblem::certify`]; they replace the grid's
+//!    when they cost no more, and the steps below prove them over the continuum (usually at
+//!    once) or go on from them.
+//! 2. Find every local maximum of g for p: a scan of [`FreeOptions::scan_cells`] equal cells
+//!    (their harmonics tabulated once per solve, [`trig::Lattice`]), then
 //!    Newton's method on `d(g^2)/dl = 0` (analytic derivatives, below), kept in the peak's bracket
 //!    by bisection, to machine precision.
 //! 3. Add the maximisers that violate `g <= 1 + tol` to the burn set; solve the SOCP on the set
@@ -59,7 +65,9 @@
 //! ([`FreeOptions::burn_at_start`]). The two are the same for the linear problem (B is periodic);
 //! the flown orbit differs.
 
+mod control_poly;
 mod dual_norm;
+mod reduction;
 mod trig;
 
 use alloc::vec::Vec;
@@ -67,7 +75,8 @@ use core::f64::consts::TAU;
 
 use nalgebra::Vector5;
 
-use dual_norm::{Certificate, DualNorm};
+use control_poly::ControlPoly;
+use dual_norm::{Certificate, DualNorm, Scan};
 
 use crate::NonsingularElements;
 use crate::plan::control::{burn_count, burn_longitudes, control_matrix_at};
@@ -82,7 +91,7 @@ const LEVEL_MARGIN: f64 = 1e-12;
 /// Attempts at a certificate, the level growing tenfold in margin each time it is unresolved.
 const LEVEL_TRIES: usize = 8;
 /// Scan cells per grid cell of the configured spacing.
-pub const SCAN_PER_CELL: usize = 8;
+pub const SCAN_PER_CELL: usize = 2;
 /// Fewest scan cells per orbit.
 pub const MIN_SCAN_CELLS: usize = 64;
 /// Maxima of g above `1 - MOVE_LEVEL` are where the burns move in an exchange.
@@ -131,9 +140,11 @@ impl FreeOptions {
     }
 
     /// `l` moved by whole turns into the orbit's range of longitudes from `lambda0` (module docs).
+    /// A longitude within [`SAME_LONGITUDE`] past `lambda0` is the start itself (a maximiser found
+    /// to round-off of it).
     pub fn place(&self, lambda0: f64, l: f64) -> f64 {
         let turn = crate::math::wrap_two_pi(l - lambda0);
-        if self.burn_at_start || turn > 0.0 {
+        if self.burn_at_start || turn > SAME_LONGITUDE {
             lambda0 + turn
         } else {
             lambda0 + TAU
@@ -206,6 +217,8 @@ pub fn solve_free(
             (grid, solution)
         }
     };
+    let control = ControlPoly::new(elements, mu);
+    let scan = Scan::new(&control, lambda0, cells);
     if solution.cost == 0.0 {
         // de = 0 (after dropped rows): no burn at all, certified by p = 0 everywhere.
         return Ok(FreeSolution {
@@ -219,15 +232,27 @@ pub fn solve_free(
         });
     }
     let mut iterations = solution.iterations;
+    // The local reduction from the grid's (or the seed's) burns; the exchange below certifies it
+    // over the continuum, or goes on from it where it falls short.
+    if let Some((longitudes, reduced)) =
+        reduced(&control, &scan, de, options, lambda0, &set, &solution).and_then(|r| {
+            let s = set_problem(&r.longitudes)
+                .and_then(|p| p.certify(&r.dv, r.dual.as_slice(), SolverStatus::Solved, r.steps))
+                .ok()?;
+            (s.cost <= solution.cost * (1.0 + MOVE_COST)).then_some((r.longitudes, s))
+        })
+    {
+        iterations += reduced.iterations;
+        (set, solution) = (longitudes, reduced);
+    }
     for exchange in 0..options.max_exchanges {
         (set, solution) = prune(&set, solution, &set_problem, solver, &mut iterations)?;
-        let p = Vector5::from_column_slice(&solution.dual);
-        let norm = DualNorm::new(elements, &p, mu);
-        let mut maxima = norm.maxima(lambda0, cells);
+        let norm = DualNorm::new(&control, &Vector5::from_column_slice(&solution.dual));
+        let mut maxima = norm.maxima(&scan);
         let feasible = |m: &[(f64, f64)]| m.iter().all(|&(_, g)| g <= 1.0 + options.tol);
         let mut level = None;
         if feasible(&maxima) {
-            level = continuum_level(&norm, &mut maxima, lambda0, cells);
+            level = continuum_level(&norm, &mut maxima, &scan);
             if let Some(c) = level.filter(|_| feasible(&maxima)) {
                 let free = finish(set, solution, c, exchange, iterations);
                 return Ok(consolidate(
@@ -261,7 +286,7 @@ pub fn solve_free(
         if same(&union, &set) {
             // The violators are burns already: what is left is below what the solver resolves.
             let c = level
-                .or_else(|| continuum_level(&norm, &mut maxima, lambda0, cells))
+                .or_else(|| continuum_level(&norm, &mut maxima, &scan))
                 .ok_or(Error::Solver {
                     status: SolverStatus::NumericalError,
                 })?;
@@ -296,6 +321,55 @@ pub fn solve_free(
     Err(Error::Solver {
         status: SolverStatus::MaxIterations,
     })
+}
+
+/// The burns of the local reduction ([`reduction`]) from `solution` (burns at `set`): each
+/// maximum of g near 1 for its dual starts a burn, sized by the solution's burns nearest to it.
+/// The reduced burns are placed in the orbit, in increasing longitude. `None` where the
+/// reduction does not apply (dropped rows) or does not converge.
+fn reduced(
+    control: &ControlPoly,
+    scan: &Scan,
+    de: &Vector5<f64>,
+    options: &FreeOptions,
+    lambda0: f64,
+    set: &[f64],
+    solution: &ImpulseSolution,
+) -> Option<reduction::Reduced> {
+    if !solution.dropped.is_empty() {
+        return None;
+    }
+    let p = Vector5::from_column_slice(&solution.dual);
+    let maxima: Vec<(f64, f64)> = DualNorm::new(control, &p)
+        .maxima(scan)
+        .into_iter()
+        .filter(|&(_, g)| g > 1.0 - MOVE_LEVEL)
+        .collect();
+    let mut start: Vec<(f64, f64)> = maxima.iter().map(|&(l, _)| (l, 0.0)).collect();
+    for (&l, dv) in set.iter().zip(&solution.dv) {
+        let size = norm3(dv);
+        if size <= DROP * solution.cost {
+            continue;
+        }
+        let distance = |m: &(f64, f64)| crate::math::wrap_pi(l - m.0).abs();
+        let nearest = (0..maxima.len())
+            .min_by(|&i, &j| distance(&maxima[i]).total_cmp(&distance(&maxima[j])))?;
+        start[nearest].1 += size / maxima[nearest].1;
+    }
+    start.retain(|b| b.1 > 0.0);
+    let mut reduced = reduction::reduce(control, de, &p, &start, options.spacing)?;
+    let mut burns: Vec<(f64, [f64; 3])> = reduced
+        .longitudes
+        .iter()
+        .map(|&l| options.place(lambda0, l))
+        .zip(reduced.dv.iter().copied())
+        .collect();
+    burns.sort_by(|a, b| a.0.total_cmp(&b.0));
+    if burns.windows(2).any(|w| w[1].0 - w[0].0 <= SAME_LONGITUDE) {
+        return None;
+    }
+    (reduced.longitudes, reduced.dv) = burns.into_iter().unzip();
+    Some(reduced)
 }
 
 /// The longitudes of the maxima above `level`, placed in the orbit, increasing, without repeats.
@@ -382,17 +456,12 @@ fn norm3(x: &[f64; 3]) -> f64 {
 
 /// The smallest level of the form `top (1 + LEVEL_MARGIN 10^k)` that the certificate proves, or
 /// the longitude of a maximum the scan missed.
-fn certified_level(
-    norm: &DualNorm,
-    top: f64,
-    lo: f64,
-    cells: usize,
-) -> core::result::Result<f64, f64> {
+fn certified_level(norm: &DualNorm, top: f64, scan: &Scan) -> core::result::Result<f64, f64> {
     let mut margin = LEVEL_MARGIN;
-    let mut last = lo;
+    let mut last = f64::NAN;
     for _ in 0..LEVEL_TRIES {
         let c = top * (1.0 + margin);
-        match norm.certify(c, lo, cells) {
+        match norm.certify(c, scan) {
             Certificate::Holds => return Ok(c),
             Certificate::Violated(l) => return Err(l),
             Certificate::Unresolved(l) => last = l,
@@ -404,15 +473,10 @@ fn certified_level(
 
 /// The certified level above the largest of `maxima`; a maximum the scan missed joins `maxima`
 /// (with its g) and raises the level. `None` if no level is proved.
-fn continuum_level(
-    norm: &DualNorm,
-    maxima: &mut Vec<(f64, f64)>,
-    lo: f64,
-    cells: usize,
-) -> Option<f64> {
+fn continuum_level(norm: &DualNorm, maxima: &mut Vec<(f64, f64)>, scan: &Scan) -> Option<f64> {
     let mut top = maxima.iter().map(|m| m.1).fold(0.0, f64::max);
     for _ in 0..LEVEL_TRIES {
-        match certified_level(norm, top, lo, cells) {
+        match certified_level(norm, top, scan) {
             Ok(c) => return Some(c),
             Err(l) => {
                 let g = crate::math::sqrt(norm.value(l));
@@ -461,10 +525,11 @@ pub fn certify_continuum(
 ) -> Result<FreeSolution> {
     elements.validate()?;
     let cells = options.scan_cells()?;
-    let p = Vector5::from_column_slice(&solution.dual);
-    let norm = DualNorm::new(elements, &p, mu);
-    let mut maxima = norm.maxima(elements.lambda, cells);
-    let c = continuum_level(&norm, &mut maxima, elements.lambda, cells).ok_or(Error::Solver {
+    let control = ControlPoly::new(elements, mu);
+    let scan = Scan::new(&control, elements.lambda, cells);
+    let norm = DualNorm::new(&control, &Vector5::from_column_slice(&solution.dual));
+    let mut maxima = norm.maxima(&scan);
+    let c = continuum_level(&norm, &mut maxima, &scan).ok_or(Error::Solver {
         status: SolverStatus::NumericalError,
     })?;
     let iterations = solution.iterations;

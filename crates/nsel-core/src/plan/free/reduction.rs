@@ -1,0 +1,144 @@
+//! Newton's method on the optimality conditions of the continuous problem with a fixed number of
+//! burns: the "local reduction" of semi-infinite programming (Hettich & Kortanek 1993, "Semi-
+//! infinite programming: theory, methods, and applications", SIAM Review 35(3), Sec 7.2).
+//!
+//! At an optimum with k burns at longitudes `l_i`, of sizes `s_i > 0` along the primer
+//! `u_i = B(l_i)^T p` (Lawden's condition: `dv_i = s_i u_i`), the dual p and the burns satisfy
+//!
+//! ```text
+//! sum_i s_i B(l_i) u_i = de      (the change is made, 5 equations)
+//! (|u_i|^2 - 1) / 2    = 0       (each burn is where g = 1, k equations)
+//! u_i . u_i'           = 0       (... at a maximum of g, k equations; u' = B'(l)^T p)
+//! ```
+//!
+//! 5 + 2k equations in the 5 + 2k unknowns (p, l, s). From the grid solution, whose active burns
+//! cluster around the optimum's, Newton's method converges quadratically where the exchange's
+//! fixed-point rounds converge linearly. Its answer is only a guess of where the burns go: the
+//! caller solves the SOCP on those longitudes and certifies it over the continuum as any other.
+
+use alloc::vec::Vec;
+
+use nalgebra::{DMatrix, DVector, Matrix5x3, Vector5};
+
+use super::control_poly::ControlPoly;
+
+/// Most Newton steps.
+const STEPS: usize = 25;
+/// Most burns the reduction handles (beyond, the exchange does the work).
+const MAX_BURNS: usize = 8;
+/// Converged when no unknown moves by more than this (rad, and relative for p and s).
+const STEP_TOL: f64 = 1e-13;
+
+/// The burns of a converged reduction (caller's units).
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct Reduced {
+    /// Longitudes of the burns, rad, in the order of the start.
+    pub longitudes: Vec<f64>,
+    /// Their dv, m/s (local frame): `s_i B(l_i)^T p`.
+    pub dv: Vec<[f64; 3]>,
+    /// The dual p.
+    pub dual: Vector5<f64>,
+    /// Newton steps taken.
+    pub steps: u32,
+}
+
+/// Newton's method from the burns `start` (longitude, size in m/s) and dual `dual` for the change
+/// `de` on the orbit of `control`. `None` if it does not converge, a burn's size turns
+/// non-positive, or a longitude moves by more than `max_move` (rad): the start was not near
+/// an optimum of that many burns.
+pub(super) fn reduce(
+    control: &ControlPoly,
+    de: &Vector5<f64>,
+    dual: &Vector5<f64>,
+    start: &[(f64, f64)],
+    max_move: f64,
+) -> Option<Reduced> {
+    let k = start.len();
+    if k == 0 || k > MAX_BURNS {
+        return None;
+    }
+    // Rows scaled to unit size: B~ = D B, de~ = D de, p~ = p / D, so that p . B = p~ . B~.
+    let d = control.row_sizes().map(|r| 1.0 / r);
+    if d.iter().any(|x| !x.is_finite()) {
+        return None;
+    }
+    let e = de.component_mul(&d);
+    let mut p = dual.component_div(&d);
+    let mut l: Vec<f64> = start.iter().map(|b| b.0).collect();
+    let mut s: Vec<f64> = start.iter().map(|b| b.1).collect();
+    let n = 5 + 2 * k;
+    for step_count in 1..=STEPS {
+        let mut jac = DMatrix::<f64>::zeros(n, n);
+        let mut res = DVector::<f64>::zeros(n);
+        for r in 0..5 {
+            res[r] = -e[r];
+        }
+        for i in 0..k {
+            let [b, b1, b2] = control.derivatives(l[i]).map(|m| scale_rows(&m, &d));
+            let (u, u1, u2) = (b.transpose() * p, b1.transpose() * p, b2.transpose() * p);
+            let (bu, bu1, b1u) = (b * u, b * u1, b1 * u);
+            let (col_l, col_s) = (5 + i, 5 + k + i);
+            let (row_g, row_slope) = (5 + i, 5 + k + i);
+            for r in 0..5 {
+                res[r] += s[i] * bu[r];
+                for c in 0..5 {
+                    jac[(r, c)] += s[i] * b.row(r).dot(&b.row(c));
+                }
+                jac[(r, col_l)] = s[i] * (b1u[r] + bu1[r]);
+                jac[(r, col_s)] = bu[r];
+                jac[(row_g, r)] = bu[r];
+                jac[(row_slope, r)] = bu1[r] + b1u[r];
+            }
+            res[row_g] = 0.5 * (u.norm_squared() - 1.0);
+            res[row_slope] = u.dot(&u1);
+            jac[(row_g, col_l)] = u.dot(&u1);
+            jac[(row_slope, col_l)] = u1.norm_squared() + u.dot(&u2);
+        }
+        let step = jac.lu().solve(&(-res))?;
+        if step.iter().any(|x| !x.is_finite()) {
+            return None;
+        }
+        let mut moved: f64 = 0.0;
+        for r in 0..5 {
+            p[r] += step[r];
+            moved = moved.max(step[r].abs() / p.amax().max(f64::MIN_POSITIVE));
+        }
+        for i in 0..k {
+            l[i] += step[5 + i];
+            s[i] += step[5 + k + i];
+            moved = moved
+                .max(step[5 + i].abs())
+                .max(step[5 + k + i].abs() / s[i].abs().max(f64::MIN_POSITIVE));
+            if s[i] <= 0.0 || (l[i] - start[i].0).abs() > max_move {
+                return None;
+            }
+        }
+        if moved <= STEP_TOL {
+            let dual = p.component_mul(&d);
+            let dv = l
+                .iter()
+                .zip(&s)
+                .map(|(&l, &s)| {
+                    let u = control.derivatives(l)[0].transpose() * dual;
+                    [s * u[0], s * u[1], s * u[2]]
+                })
+                .collect();
+            return Some(Reduced {
+                longitudes: l,
+                dv,
+                dual,
+                steps: step_count as u32,
+            });
+        }
+    }
+    None
+}
+
+/// `D m`: the rows of `m` times `d`.
+fn scale_rows(m: &Matrix5x3<f64>, d: &Vector5<f64>) -> Matrix5x3<f64> {
+    let mut out = *m;
+    for r in 0..5 {
+        out.row_mut(r).scale_mut(d[r]);
+    }
+    out
+}
