@@ -14,7 +14,8 @@ over repeats, the ratio to nsel (structured), the cost and the constraint residu
 never bought with a wrong answer.
 
 A second table times whole one-orbit PLANS of Example 3 (N = 72, one revolution, exact two-body
-execution): ``nsel.plan`` with feedback and with shooting, beside Basilisk's ``spacecraftReconfig``
+execution): ``nsel.plan`` with feedback and with shooting, the same feedback orbit assembled by hand from
+clarabel-py and a numpy Kepler coast, and Basilisk's ``spacecraftReconfig``
 (a closed-form three-burn relative-orbit controller) planning the same pair of orbits, timed three
 ways: the module's own call (Reset + UpdateState, where it schedules its burns), one step of an
 existing Basilisk simulation, and a simulation built for the call. Basilisk (``bsk`` on PyPI) is
@@ -210,6 +211,68 @@ def basilisk_planners() -> list[tuple[str, Callable[[], object]]] | str:
     ]
 
 
+def kepler_coast(r: np.ndarray, v: np.ndarray, dlambda: float, mu: float) -> tuple[np.ndarray, np.ndarray]:
+    """The two-body state after the true longitude advances by ``dlambda`` (> 0): Lagrange's f and g
+    coefficients in the true anomaly (Vallado, Algorithm 7 with the change of true anomaly)."""
+    rn = np.linalg.norm(r)
+    h = np.cross(r, v)
+    p = h @ h / mu
+    c, s = np.cos(dlambda), np.sin(dlambda)
+    rv = r @ v
+    r1 = p / (1.0 + (p / rn - 1.0) * c - np.sqrt(p / mu) * rv / rn * s)
+    f = 1.0 - r1 / p * (1.0 - c)
+    g = r1 * rn * s / np.sqrt(mu * p)
+    fdot = np.sqrt(mu / p) * np.tan(dlambda / 2.0) * ((1.0 - c) / p - 1.0 / rn - 1.0 / r1)
+    gdot = 1.0 - rn / p * (1.0 - c)
+    return f * r + g * v, fdot * r + gdot * v
+
+
+def true_longitude(r: np.ndarray, v: np.ndarray) -> float:
+    """lambda = raan + argument of latitude of the osculating orbit of (r, v), rad."""
+    h = np.cross(r, v)
+    node = np.array([-h[1], h[0], 0.0])
+    node /= np.linalg.norm(node)
+    latitude = np.arctan2(r @ np.cross(h / np.linalg.norm(h), node), r @ node)
+    return float(np.arctan2(node[1], node[0]) + latitude)
+
+
+def plan_clarabel_numpy(spacing_deg: float) -> Callable[[], np.ndarray]:
+    """The same one-orbit feedback plan by hand: B and de from nsel's conversions and
+    ``nsel.control_matrix``, the SOCP by clarabel-py, the burns flown exactly by a numpy Kepler
+    coast (to the burns that carry dv only) with dv rotated from the Hill frame. As in nsel, each burn
+    is made where the orbit being flown reaches the burn's true longitude (a burn moves the node, so
+    lambda jumps with it)."""
+    mu = nsel.MU_EARTH
+
+    def run() -> np.ndarray:
+        n0 = nsel.nonsingular_from_classical(EXAMPLE3_INITIAL)
+        nt = nsel.nonsingular_from_classical(EXAMPLE3_TARGET + [0.0])
+        b = nsel.control_matrix(n0, spacing_deg * DEG)
+        dv = solve_clarabel_py(b, (nt - n0)[:5])
+        r, v = nsel.cartesian_from_classical(EXAMPLE3_INITIAL)
+        step = spacing_deg * DEG
+
+        def coast_to(r: np.ndarray, v: np.ndarray, longitude: float) -> tuple[np.ndarray, np.ndarray]:
+            ahead = (longitude - true_longitude(r, v)) % (2.0 * np.pi)
+            if min(ahead, 2.0 * np.pi - ahead) <= 1e-12:  # there already
+                return r, v
+            return kepler_coast(r, v, ahead, mu)
+
+        for k, burn in enumerate(dv, start=1):
+            if np.linalg.norm(burn) <= 1e-9 * np.abs(dv).max():
+                continue
+            r, v = coast_to(r, v, n0[5] + k * step)
+            radial = r / np.linalg.norm(r)
+            normal = np.cross(r, v)
+            normal /= np.linalg.norm(normal)
+            v = v + burn[0] * radial + burn[1] * np.cross(normal, radial) + burn[2] * normal
+        if np.linalg.norm(dv[-1]) <= 1e-9 * np.abs(dv).max():
+            r, v = coast_to(r, v, n0[5] + 2.0 * np.pi)
+        return np.concatenate([r, v, [np.linalg.norm(dv, axis=1).sum()]])
+
+    return run
+
+
 def compare_plans(repeats: int) -> None:
     """One-orbit plans of Example 3, N = 72, in this process: nsel against Basilisk."""
     print("\nExample 3, one-orbit PLAN (N = 72, exact execution), through Python")
@@ -224,6 +287,7 @@ def compare_plans(repeats: int) -> None:
         )
         for strategy in ("feedback", "shooting")
     ]
+    rows.append(("clarabel-py + numpy execution", plan_clarabel_numpy(5.0), repeats * 10))
     basilisk = basilisk_planners()
     if isinstance(basilisk, str):
         print(f"  ({basilisk})")
@@ -234,7 +298,12 @@ def compare_plans(repeats: int) -> None:
         median = median_time(run, count)
         reference = reference or median
         result = run()
-        dv = f"{result.total_dv:>16.6f}" if isinstance(result, nsel.Plan) else f"{'(closed form)':>16}"
+        if isinstance(result, nsel.Plan):
+            dv = f"{result.total_dv:>16.6f}"
+        elif isinstance(result, np.ndarray):
+            dv = f"{result[-1]:>16.6f}"
+        else:
+            dv = f"{'(closed form)':>16}"
         print(f"{name:<30} {median * 1e6:>12.1f} {median / reference:>10.2f} {dv}")
 
 
