@@ -65,6 +65,9 @@ fn example3_first_orbit_free_beats_the_fine_grid_and_is_certified() {
     assert!(s.cost <= grid);
     assert!(s.gap() <= 1e-9 * s.cost, "{}", s.relative_gap());
     assert!(free.longitudes.len() <= 4);
+    // Newton's local reduction from the grid's burns lands on the continuous optimum: the
+    // certificate holds at once, with no exchange round (which took 14 before it).
+    assert_eq!(free.exchanges, 0);
 }
 
 #[test]

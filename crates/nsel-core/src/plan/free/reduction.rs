@@ -142,3 +142,61 @@ fn scale_rows(m: &Matrix5x3<f64>, d: &Vector5<f64>) -> Matrix5x3<f64> {
     }
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::MU_EARTH;
+    use crate::plan::control::control_matrix;
+    use crate::plan::examples::paper_example;
+    use crate::plan::problem::ImpulseProblem;
+    use crate::plan::solve::{SolverOptions, solve};
+
+    #[test]
+    fn newton_from_the_grid_meets_the_optimality_conditions_of_the_continuum() {
+        let ex = paper_example(3).unwrap();
+        let start = ex.initial.to_nonsingular().unwrap();
+        let de = ex.target_elements().unwrap().error_from(&start);
+        let b = control_matrix(&start, ex.burn_spacing, MU_EARTH).unwrap();
+        let grid = solve(
+            &ImpulseProblem::new(&b, &de).unwrap(),
+            &SolverOptions::default(),
+            None,
+        )
+        .unwrap();
+        // Example 3's grid optimum has burns at 190 and 195 deg (one cluster) and 360 deg.
+        let control = ControlPoly::new(&start, MU_EARTH);
+        let dual = Vector5::from_column_slice(&grid.dual);
+        let sizes = |range: core::ops::Range<usize>| -> f64 {
+            grid.dv[range]
+                .iter()
+                .map(|d| (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt())
+                .sum()
+        };
+        let burns = [
+            (192.5f64.to_radians(), sizes(30..45)),
+            (360f64.to_radians(), sizes(65..72)),
+        ];
+        let r = reduce(&control, &de, &dual, &burns, ex.burn_spacing).unwrap();
+        assert!(r.steps <= 10, "{}", r.steps);
+        let mut made = Vector5::zeros();
+        for (&l, dv) in r.longitudes.iter().zip(&r.dv) {
+            let [b, b1, _] = control.derivatives(l);
+            let (u, u1) = (b.transpose() * r.dual, b1.transpose() * r.dual);
+            assert!((u.norm() - 1.0).abs() < 1e-12, "{l}");
+            assert!(u.dot(&u1).abs() < 1e-10, "{l}");
+            made += b * nalgebra::Vector3::from_column_slice(dv);
+        }
+        let cost: f64 =
+            r.dv.iter()
+                .map(|d| nalgebra::Vector3::from_column_slice(d).norm())
+                .sum();
+        assert!(cost < grid.cost);
+        // The change is made to the rows' round-off (a in m, the others dimensionless).
+        let miss = made - de;
+        assert!(
+            miss[0].abs() < 1e-6 && miss.rows(1, 4).amax() < 1e-14,
+            "{miss}"
+        );
+    }
+}
