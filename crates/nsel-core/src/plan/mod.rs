@@ -35,9 +35,9 @@ pub use control::{
     burn_count, burn_longitudes, burn_times, control_block, control_matrix, control_matrix_at,
 };
 pub use flight::{
-    Burn, BurnLocations, Dynamics, EARTH_RADIUS, ElementErrors, HistorySample, MAX_BURNS, Plan,
-    PlanConfig, PrimerCheck, RevolutionReport, ShootingOptions, Strategy, TargetTolerance, TwoBody,
-    plan, plan_observed, plan_with, plan_with_warm_start,
+    Burn, BurnLocations, CoastVisit, Dynamics, EARTH_RADIUS, ElementErrors, HistorySample,
+    MAX_BURNS, Plan, PlanConfig, PrimerCheck, RevolutionReport, ShootingOptions, Strategy,
+    TargetTolerance, TwoBody, plan, plan_observed, plan_with, plan_with_warm_start,
 };
 pub use free::{FreeOptions, FreeSolution, certify_continuum, solve_free};
 pub use limits::{

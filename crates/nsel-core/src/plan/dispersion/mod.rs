@@ -22,7 +22,7 @@ pub mod rng;
 
 use crate::frames::{FrameVector, Hill, HillFrame};
 use crate::math::{atan2, cos, hypot, require_finite, sin};
-use crate::plan::flight::Dynamics;
+use crate::plan::flight::{CoastVisit, Dynamics};
 use crate::{CartesianState, Error, Result};
 use rng::Stream;
 
@@ -169,6 +169,18 @@ impl Dynamics for Dispersed<'_> {
     ) -> Result<(f64, CartesianState)> {
         self.model
             .coast_to_true_longitude(state, t, lambda_start, lambda_target)
+    }
+
+    fn coast_through_true_longitudes(
+        &self,
+        state: &CartesianState,
+        t: f64,
+        lambda_start: f64,
+        lambdas: &[f64],
+        visit: &mut CoastVisit<'_>,
+    ) -> Result<()> {
+        self.model
+            .coast_through_true_longitudes(state, t, lambda_start, lambdas, visit)
     }
 
     fn execute_burn(

@@ -2,9 +2,16 @@
 //! [`Dynamics`] and never asks which one it is; [`TwoBody`] (exact Kepler motion, no_std) is the
 //! planner's own model, and nsel-sim implements the perturbed one.
 
+use core::ops::ControlFlow;
+
 use crate::frames::{FrameVector, Hill};
 use crate::kepler::propagate_to_true_longitude;
 use crate::{CartesianState, Result};
+
+/// What [`Dynamics::coast_through_true_longitudes`] calls at each longitude with the time and the
+/// state there: `Continue` when the state is left as it is (a burn that changes nothing), so the
+/// coast goes on from it; `Break` when the coast ends there.
+pub type CoastVisit<'a> = dyn FnMut(f64, &CartesianState) -> Result<ControlFlow<()>> + 'a;
 
 /// An execution model: coasts an inertial state to a true longitude.
 ///
@@ -33,6 +40,37 @@ pub trait Dynamics: Send + Sync {
         lambda_start: f64,
         lambda_target: f64,
     ) -> Result<(f64, CartesianState)>;
+
+    /// Coasts as [`Dynamics::coast_to_true_longitude`] from `state` (at time `t` and unwrapped
+    /// longitude `lambda_start`) to each of the increasing longitudes `lambdas` in turn, calling
+    /// `visit` at each with the time and the state there, until a visit breaks or the last
+    /// longitude is visited. A longitude equal to the one reached is visited there, without a
+    /// coast. Each visit that continues leaves the state as it is, so the whole call is one coast
+    /// on one trajectory: the flight calls it from one burn that changes the state to the next
+    /// and visits the slots in between (burns of zero, or below the state's rounding) on the way.
+    ///
+    /// The default coasts from longitude to longitude with
+    /// [`Dynamics::coast_to_true_longitude`].
+    ///
+    /// # Errors
+    /// As [`Dynamics::coast_to_true_longitude`], and the errors of `visit`.
+    fn coast_through_true_longitudes(
+        &self,
+        state: &CartesianState,
+        t: f64,
+        lambda_start: f64,
+        lambdas: &[f64],
+        visit: &mut CoastVisit<'_>,
+    ) -> Result<()> {
+        coast_through(
+            state,
+            t,
+            lambda_start,
+            lambdas,
+            visit,
+            |state, t, from, to| self.coast_to_true_longitude(state, t, from, to),
+        )
+    }
 
     /// The velocity change the spacecraft receives for burn `index` (from 1) of correction orbit
     /// `revolution` commanded as `commanded` (local radial / in-track / cross-track frame, m/s).
@@ -92,4 +130,27 @@ impl Dynamics for TwoBody {
         let (dt, at) = propagate_to_true_longitude(&current, lambda_target, self.mu)?;
         Ok((t + dt, CartesianState::from_nonsingular(&at, self.mu)?))
     }
+}
+
+/// The loop of [`Dynamics::coast_through_true_longitudes`], with `coast(state, t, from, to)` the
+/// step from the state at longitude `from` (and time `t`) to longitude `to`.
+fn coast_through(
+    state: &CartesianState,
+    t: f64,
+    lambda_start: f64,
+    lambdas: &[f64],
+    visit: &mut CoastVisit<'_>,
+    mut coast: impl FnMut(&CartesianState, f64, f64, f64) -> Result<(f64, CartesianState)>,
+) -> Result<()> {
+    let (mut t, mut state, mut longitude) = (t, *state, lambda_start);
+    for &lambda in lambdas {
+        if lambda != longitude {
+            (t, state) = coast(&state, t, longitude, lambda)?;
+            longitude = lambda;
+        }
+        if visit(t, &state)?.is_break() {
+            break;
+        }
+    }
+    Ok(())
 }

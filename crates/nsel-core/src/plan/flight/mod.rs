@@ -37,7 +37,7 @@ pub use config::{
     BurnLocations, EARTH_RADIUS, MAX_BURNS, MAX_SHOOTING_ITERATIONS, PlanConfig, ShootingOptions,
     Strategy, TargetTolerance,
 };
-pub use dynamics::{Dynamics, TwoBody};
+pub use dynamics::{CoastVisit, Dynamics, TwoBody};
 pub use primer::PrimerCheck;
 pub use report::{Burn, ElementErrors, HistorySample, MAX_HISTORY_SAMPLES, Plan, RevolutionReport};
 use two_body::{Waypoint, fly, require_perigee};

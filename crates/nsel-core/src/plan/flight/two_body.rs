@@ -3,6 +3,7 @@
 //! go on. The loop is the same whatever the model.
 
 use alloc::vec::Vec;
+use core::ops::ControlFlow;
 
 use crate::frames::{FrameVector, Hill, HillFrame};
 use crate::plan::flight::dynamics::Dynamics;
@@ -24,6 +25,14 @@ pub(crate) struct Waypoint {
 /// is executed as `dynamics` executes it ([`Dynamics::execute_burn`]), or exactly as commanded
 /// when `as_commanded` (a shooting prediction).
 ///
+/// The optimum burns at a few slots of the grid and leaves the others at zero or at a solver
+/// residue far below the rounding of the velocity, so most slots leave the state as it is. Each
+/// coast therefore runs from one burn that changes the state to the next
+/// ([`Dynamics::coast_through_true_longitudes`]), visiting the slots in between on the way (every
+/// slot is still reported, at its time and state). Only a burn that changes the state has its
+/// orbit converted to elements and checked, and the first slot if it does not: under two-body
+/// motion, every orbit that checking after each slot would check.
+///
 /// # Errors
 /// [`Error::Escaped`] when a burn leaves the elliptic regime; [`Error::SubSurface`] when an orbit
 /// after a burn has its perigee below `min_radius`; the errors of `dynamics`.
@@ -39,42 +48,72 @@ pub(crate) fn fly(
     burns: &mut Vec<Burn>,
     as_commanded: bool,
 ) -> Result<Waypoint> {
+    let slots = longitudes.len().min(dv.len());
     let mut here = *start;
-    for (j, (&longitude, dv)) in longitudes.iter().zip(dv).enumerate() {
-        // A burn at the longitude already reached (a free burn at the start of the orbit) is
-        // made there, without a coast.
-        let (t, before) = if longitude == here.longitude {
-            (here.t, here.state)
-        } else {
-            dynamics.coast_to_true_longitude(&here.state, here.t, here.longitude, longitude)?
+    let mut flown = 0;
+    let mut checked = false;
+    while flown < slots {
+        let from = here;
+        let before_coast = flown;
+        let mut visit = |t: f64, before: &CartesianState| -> Result<ControlFlow<()>> {
+            let j = flown;
+            let d = dv[j];
+            let commanded_local = FrameVector::<Hill>::new(d[0], d[1], d[2]);
+            let dv_local = if as_commanded {
+                commanded_local
+            } else {
+                dynamics.execute_burn(revolution, j + 1, commanded_local)
+            };
+            let dv_inertial = HillFrame::of(before)?.to_inertial(dv_local);
+            let after = before.with_impulse(dv_inertial);
+            // Bit for bit, so that going on from `before` is going on from `after`.
+            let unchanged = after
+                .v
+                .iter()
+                .zip(&before.v)
+                .all(|(a, b)| a.to_bits() == b.to_bits());
+            if !(unchanged && checked) {
+                let current = after
+                    .to_nonsingular(mu)
+                    .map_err(|_| Error::Escaped { revolution })?;
+                require_perigee(&current, min_radius, "flown orbit", Some(revolution))?;
+                checked = true;
+            }
+            here = Waypoint {
+                state: after,
+                t,
+                longitude: longitudes[j],
+            };
+            burns.push(Burn {
+                revolution,
+                index: j + 1,
+                longitude: here.longitude,
+                t,
+                commanded_local,
+                dv_local,
+                dv_inertial,
+                state_before: *before,
+            });
+            flown += 1;
+            Ok(if unchanged {
+                ControlFlow::Continue(())
+            } else {
+                ControlFlow::Break(())
+            })
         };
-        let commanded_local = FrameVector::<Hill>::new(dv[0], dv[1], dv[2]);
-        let dv_local = if as_commanded {
-            commanded_local
-        } else {
-            dynamics.execute_burn(revolution, j + 1, commanded_local)
-        };
-        let dv_inertial = HillFrame::of(&before)?.to_inertial(dv_local);
-        let after = before.with_impulse(dv_inertial);
-        let current = after
-            .to_nonsingular(mu)
-            .map_err(|_| Error::Escaped { revolution })?;
-        require_perigee(&current, min_radius, "flown orbit", Some(revolution))?;
-        here = Waypoint {
-            state: after,
-            t,
-            longitude,
-        };
-        burns.push(Burn {
-            revolution,
-            index: j + 1,
-            longitude,
-            t: here.t,
-            commanded_local,
-            dv_local,
-            dv_inertial,
-            state_before: before,
-        });
+        dynamics.coast_through_true_longitudes(
+            &from.state,
+            from.t,
+            from.longitude,
+            &longitudes[before_coast..slots],
+            &mut visit,
+        )?;
+        if flown == before_coast {
+            return Err(Error::Dynamics {
+                model: dynamics.name(),
+                message: "a coast through the burn longitudes visited none of them".into(),
+            });
+        }
     }
     Ok(here)
 }
