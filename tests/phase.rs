@@ -336,13 +336,15 @@ fn a_phase_free_target_is_the_five_element_target() {
 
 /// Examples 1-3 on `main` before the phase row (commit 43b4c90), feedback and shooting over the
 /// examples' revolutions, both back ends: the bits of the total dv, of the total lower bound, and
-/// a fingerprint of the final elements (the bits of a, xi and lambda, xor-ed).
+/// a fingerprint of the final elements (the bits of a, xi and lambda, xor-ed). Pinned again when
+/// the two-body flight began to carry the orbit across the slots between burns (issue #19): that
+/// moved the plans that have such slots by round-off (the later solves see the flown state).
 const EXAMPLE_BITS: [(u32, Strategy, SolverKind, [u64; 3]); 12] = [
     (
         1,
         Strategy::Feedback,
         SolverKind::Structured,
-        [0x3fab79046c256ab2, 0x3fab79046c25674d, 0xbd5f6b05a878968e],
+        [0x3fab79046c256ab2, 0x3fab79046c25674d, 0xbb3e6821717cb3ce],
     ),
     (
         1,
@@ -354,7 +356,7 @@ const EXAMPLE_BITS: [(u32, Strategy, SolverKind, [u64; 3]); 12] = [
         1,
         Strategy::Shooting,
         SolverKind::Structured,
-        [0x3fab79051c2ecaf3, 0x3fab79051c2eafc3, 0xbd5a6358471b7c94],
+        [0x3fab79051c2b39af, 0x3fab79051c2b1ac2, 0xbd5e7d9617816c9c],
     ),
     (
         1,
@@ -378,7 +380,7 @@ const EXAMPLE_BITS: [(u32, Strategy, SolverKind, [u64; 3]); 12] = [
         2,
         Strategy::Shooting,
         SolverKind::Structured,
-        [0x402eb579570524ca, 0x402eb57957051e69, 0xbd16c3816dc86ec6],
+        [0x402eb5795705308d, 0x402eb57957052a29, 0x3d293c7f9a84b740],
     ),
     (
         2,
@@ -390,25 +392,25 @@ const EXAMPLE_BITS: [(u32, Strategy, SolverKind, [u64; 3]); 12] = [
         3,
         Strategy::Feedback,
         SolverKind::Structured,
-        [0x4030d40702719b5e, 0x4030d40702717b97, 0x3efec6a8d781521c],
+        [0x4030d407027189ca, 0x4030d40702716a03, 0x3efec6a8d782e43f],
     ),
     (
         3,
         Strategy::Feedback,
         SolverKind::Clarabel,
-        [0x4030d407028736a7, 0x4030d40702730d00, 0x3efec6a8e87f84ac],
+        [0x4030d407028736a7, 0x4030d40702730d00, 0x3efec6a8e87d1871],
     ),
     (
         3,
         Strategy::Shooting,
         SolverKind::Structured,
-        [0x4030c3daa4ffd29e, 0x4030c3daa4ffb9a7, 0x3efec6a8d79f1666],
+        [0x4030c3daa4ffae7e, 0x4030c3daa4ff958f, 0x3efec6a8e860fb99],
     ),
     (
         3,
         Strategy::Shooting,
         SolverKind::Clarabel,
-        [0x4030c3daa5225d44, 0x4030c3daa515c61b, 0x3efec6a8e860efba],
+        [0x4030c3daa5223c60, 0x4030c3daa515a537, 0x3efec6a8e860f79b],
     ),
 ];
 

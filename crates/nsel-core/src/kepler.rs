@@ -157,17 +157,58 @@ pub fn propagate(n: &NonsingularElements, dt: f64, mu: f64) -> Result<Nonsingula
 /// # Errors
 /// Invalid elements, `mu` or non-finite target.
 pub fn time_to_true_longitude(n: &NonsingularElements, lambda_target: f64, mu: f64) -> Result<f64> {
-    let (e, varpi) = validated(n, mu)?;
-    require_finite("lambda target", lambda_target)?;
-    let m0 = mean_anomaly(n, e, varpi);
-    let m1 = mean_anomaly(&n.with_lambda(lambda_target), e, varpi);
-    let mut dm = wrap_two_pi(m1 - m0);
-    if dm == 0.0 {
-        dm = TAU;
+    LongitudeCoast::new(n, mu)?.advance_to(lambda_target)
+}
+
+/// A two-body coast on fixed elements from true longitude to true longitude: the times of
+/// [`time_to_true_longitude`] from each longitude reached to the next, with the mean anomaly of
+/// each carried to the next step instead of recomputed.
+pub(crate) struct LongitudeCoast {
+    elements: NonsingularElements,
+    e: f64,
+    varpi: f64,
+    mean_motion: f64,
+    /// Mean anomaly at the longitude reached last, rad.
+    mean_anomaly: f64,
+}
+
+impl LongitudeCoast {
+    /// The coast on `n`, at its longitude.
+    ///
+    /// # Errors
+    /// Invalid elements or `mu`.
+    pub(crate) fn new(n: &NonsingularElements, mu: f64) -> Result<Self> {
+        let (e, varpi) = validated(n, mu)?;
+        Ok(Self {
+            elements: *n,
+            e,
+            varpi,
+            mean_motion: n.mean_motion(mu),
+            mean_anomaly: mean_anomaly(n, e, varpi),
+        })
     }
-    let dt = dm / n.mean_motion(mu);
-    require_finite_result("the time to the longitude", &[dt])?;
-    Ok(dt)
+
+    /// Moves on to the next time the true longitude reaches `lambda_target` and returns the time
+    /// that takes, s, in (0, period] (a full period to the longitude already reached).
+    ///
+    /// # Errors
+    /// A non-finite target or time.
+    pub(crate) fn advance_to(&mut self, lambda_target: f64) -> Result<f64> {
+        require_finite("lambda target", lambda_target)?;
+        let m1 = mean_anomaly(
+            &self.elements.with_lambda(lambda_target),
+            self.e,
+            self.varpi,
+        );
+        let mut dm = wrap_two_pi(m1 - self.mean_anomaly);
+        if dm == 0.0 {
+            dm = TAU;
+        }
+        let dt = dm / self.mean_motion;
+        require_finite_result("the time to the longitude", &[dt])?;
+        self.mean_anomaly = m1;
+        Ok(dt)
+    }
 }
 
 /// Propagates to the next time the true longitude reaches `lambda_target`; returns the elapsed time

@@ -5,7 +5,8 @@
 use core::ops::ControlFlow;
 
 use crate::frames::{FrameVector, Hill};
-use crate::kepler::propagate_to_true_longitude;
+use crate::kepler::{LongitudeCoast, propagate_to_true_longitude};
+use crate::math::wrap_two_pi;
 use crate::{CartesianState, Result};
 
 /// What [`Dynamics::coast_through_true_longitudes`] calls at each longitude with the time and the
@@ -50,7 +51,7 @@ pub trait Dynamics: Send + Sync {
     /// and visits the slots in between (burns of zero, or below the state's rounding) on the way.
     ///
     /// The default coasts from longitude to longitude with
-    /// [`Dynamics::coast_to_true_longitude`].
+    /// [`Dynamics::coast_to_true_longitude`]; [`TwoBody`] carries the orbit across them.
     ///
     /// # Errors
     /// As [`Dynamics::coast_to_true_longitude`], and the errors of `visit`.
@@ -129,6 +130,29 @@ impl Dynamics for TwoBody {
         let current = state.to_nonsingular(self.mu)?;
         let (dt, at) = propagate_to_true_longitude(&current, lambda_target, self.mu)?;
         Ok((t + dt, CartesianState::from_nonsingular(&at, self.mu)?))
+    }
+
+    /// One conversion to elements for the whole coast: the state at each longitude is the same
+    /// elements there, and the time steps from longitude to longitude by Kepler's equation. Only
+    /// the round-off differs from coasting slot to slot (which converts the state back to
+    /// elements at each).
+    fn coast_through_true_longitudes(
+        &self,
+        state: &CartesianState,
+        t: f64,
+        lambda_start: f64,
+        lambdas: &[f64],
+        visit: &mut CoastVisit<'_>,
+    ) -> Result<()> {
+        let elements = state.to_nonsingular(self.mu)?;
+        let mut kepler = LongitudeCoast::new(&elements, self.mu)?;
+        coast_through(state, t, lambda_start, lambdas, visit, |_, t, _, lambda| {
+            let at = elements.with_lambda(wrap_two_pi(lambda));
+            Ok((
+                t + kepler.advance_to(lambda)?,
+                CartesianState::from_nonsingular(&at, self.mu)?,
+            ))
+        })
     }
 }
 
