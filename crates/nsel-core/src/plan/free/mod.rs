@@ -9,15 +9,15 @@
 //! # The exchange method ([`solve_free`])
 //! 1. Solve the grid problem of the configured spacing with the structured solver; its active
 //!    burns and its dual p start the exchange. Then Newton's method on the optimality conditions
-//!    with one burn per maximum of g near 1 (the local reduction, [`reduction`]) moves them to
-//!    the continuous optimum in a few steps, where the exchange's rounds converge only linearly.
-//!    Its burns and dual are certified by [`ImpulseProblem::certify`]; they replace the grid's
-//!    when they cost no more, and the steps below prove them over the continuum (usually at
-//!    once) or go on from them.
+//!    with one burn per maximum of g near 1 (the local reduction of semi-infinite programming,
+//!    in `reduction.rs`) moves them to the continuous optimum in a few steps, where the
+//!    exchange's rounds converge only linearly. Its burns and dual are certified by
+//!    [`ImpulseProblem::certify`]; they replace the grid's when they cost no more, and the steps
+//!    below prove them over the continuum (usually at once) or go on from them.
 //! 2. Find every local maximum of g for p: a scan of [`FreeOptions::scan_cells`] equal cells
-//!    (their harmonics tabulated once per solve, [`trig::Lattice`]), then
-//!    Newton's method on `d(g^2)/dl = 0` (analytic derivatives, below), kept in the peak's bracket
-//!    by bisection, to machine precision.
+//!    (their harmonics tabulated once per solve), then Newton's method on `d(g^2)/dl = 0`
+//!    (analytic derivatives, below), kept in the peak's bracket by bisection, to machine
+//!    precision.
 //! 3. Add the maximisers that violate `g <= 1 + tol` to the burn set; solve the SOCP on the set
 //!    with the structured solver, warm-started from p; drop the burns that carry no dv (below
 //!    [`DROP`] of the cost) and solve again on the rest.
@@ -140,7 +140,7 @@ impl FreeOptions {
     }
 
     /// `l` moved by whole turns into the orbit's range of longitudes from `lambda0` (module docs).
-    /// A longitude within [`SAME_LONGITUDE`] past `lambda0` is the start itself (a maximiser found
+    /// A longitude within 1e-12 rad past `lambda0` is the start itself (a maximiser found
     /// to round-off of it).
     pub fn place(&self, lambda0: f64, l: f64) -> f64 {
         let turn = crate::math::wrap_two_pi(l - lambda0);
