@@ -245,6 +245,11 @@ pub fn solve_free(
         iterations += reduced.iterations;
         (set, solution) = (longitudes, reduced);
     }
+    // A certified level c ends the exchange: the solution over max(1, c), its burns merged.
+    let conclude = |set, solution, c, exchange, iterations, maxima: &[(f64, f64)]| {
+        let free = finish(set, solution, c, exchange, iterations);
+        consolidate(free, maxima, &set_problem, elements, mu, options, solver)
+    };
     for exchange in 0..options.max_exchanges {
         (set, solution) = prune(&set, solution, &set_problem, solver, &mut iterations)?;
         let norm = DualNorm::new(&control, &Vector5::from_column_slice(&solution.dual));
@@ -254,16 +259,7 @@ pub fn solve_free(
         if feasible(&maxima) {
             level = continuum_level(&norm, &mut maxima, &scan);
             if let Some(c) = level.filter(|_| feasible(&maxima)) {
-                let free = finish(set, solution, c, exchange, iterations);
-                return Ok(consolidate(
-                    free,
-                    &maxima,
-                    &set_problem,
-                    elements,
-                    mu,
-                    options,
-                    solver,
-                ));
+                return Ok(conclude(set, solution, c, exchange, iterations, &maxima));
             }
         }
         // Exchange: the burns move to the maxima of g near 1 (where the optimum's burns are) when
@@ -290,16 +286,7 @@ pub fn solve_free(
                 .ok_or(Error::Solver {
                     status: SolverStatus::NumericalError,
                 })?;
-            let free = finish(set, solution, c, exchange, iterations);
-            return Ok(consolidate(
-                free,
-                &maxima,
-                &set_problem,
-                elements,
-                mu,
-                options,
-                solver,
-            ));
+            return Ok(conclude(set, solution, c, exchange, iterations, &maxima));
         }
         let attempt = if same(&moved, &set) || moved.is_empty() {
             None
