@@ -49,19 +49,6 @@ impl ControlPoly {
         &self.w2
     }
 
-    /// The rms size of each row of B over the nodes: the row scale of a well-conditioned Newton
-    /// system.
-    pub(super) fn row_sizes(&self) -> Vector5<f64> {
-        let mut sum = Vector5::<f64>::zeros();
-        for (n, &l) in self.node_n.iter().zip(&TrigPoly::nodes()) {
-            let b = n / self.w.value(l);
-            for r in 0..5 {
-                sum[r] += b.row(r).norm_squared();
-            }
-        }
-        sum.map(|s| crate::math::sqrt(s / SAMPLES as f64))
-    }
-
     /// `[B, B', B'']` at true longitude `l`.
     pub(super) fn derivatives(&self, l: f64) -> [Matrix5x3<f64>; 3] {
         let h = Harmonics::at(l);

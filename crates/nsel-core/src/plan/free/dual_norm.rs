@@ -42,6 +42,11 @@ impl Scan {
             weight,
         }
     }
+
+    /// The first longitude of the scan, the start of the orbit.
+    pub(super) fn start(&self) -> f64 {
+        self.points.longitude(0)
+    }
 }
 
 /// `q(l) = g(l)^2 = Q(l) / W(l)` for one dual p (caller's units) at frozen elements.

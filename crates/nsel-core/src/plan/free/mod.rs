@@ -205,18 +205,12 @@ pub fn solve_free(
     let set_problem = |set: &[f64]| {
         ImpulseProblem::with_tolerance(&control_matrix_at(elements, set, mu)?, de, negligible)
     };
-    let (mut set, mut solution) = match seed {
-        Some((longitudes, dual)) if !longitudes.is_empty() => {
-            let set: Vec<f64> = longitudes.to_vec();
-            let solution = solve(&set_problem(&set)?, solver, Some(dual))?;
-            (set, solution)
-        }
-        _ => {
-            let grid = burn_longitudes(lambda0, options.spacing)?;
-            let solution = solve(&set_problem(&grid)?, solver, None)?;
-            (grid, solution)
-        }
+    let (mut set, warm) = match seed {
+        Some((longitudes, dual)) if !longitudes.is_empty() => (longitudes.to_vec(), Some(dual)),
+        _ => (burn_longitudes(lambda0, options.spacing)?, None),
     };
+    let first = set_problem(&set)?;
+    let mut solution = solve(&first, solver, warm)?;
     let control = ControlPoly::new(elements, mu);
     let scan = Scan::new(&control, lambda0, cells);
     if solution.cost == 0.0 {
@@ -234,14 +228,21 @@ pub fn solve_free(
     let mut iterations = solution.iterations;
     // The local reduction from the grid's (or the seed's) burns; the exchange below certifies it
     // over the continuum, or goes on from it where it falls short.
-    if let Some((longitudes, reduced)) =
-        reduced(&control, &scan, de, options, lambda0, &set, &solution).and_then(|r| {
-            let s = set_problem(&r.longitudes)
-                .and_then(|p| p.certify(&r.dv, r.dual.as_slice(), SolverStatus::Solved, r.steps))
-                .ok()?;
-            (s.cost <= solution.cost * (1.0 + MOVE_COST)).then_some((r.longitudes, s))
-        })
-    {
+    if let Some((longitudes, reduced)) = reduced(
+        &control,
+        &scan,
+        de,
+        first.row_scale(),
+        options,
+        &set,
+        &solution,
+    )
+    .and_then(|r| {
+        let s = set_problem(&r.longitudes)
+            .and_then(|p| p.certify(&r.dv, r.dual.as_slice(), SolverStatus::Solved, r.steps))
+            .ok()?;
+        (s.cost <= solution.cost * (1.0 + MOVE_COST)).then_some((r.longitudes, s))
+    }) {
         iterations += reduced.iterations;
         (set, solution) = (longitudes, reduced);
     }
@@ -318,8 +319,8 @@ fn reduced(
     control: &ControlPoly,
     scan: &Scan,
     de: &Vector5<f64>,
+    row_scale: &Vector5<f64>,
     options: &FreeOptions,
-    lambda0: f64,
     set: &[f64],
     solution: &ImpulseSolution,
 ) -> Option<reduction::Reduced> {
@@ -344,11 +345,11 @@ fn reduced(
         start[nearest].1 += size / maxima[nearest].1;
     }
     start.retain(|b| b.1 > 0.0);
-    let mut reduced = reduction::reduce(control, de, &p, &start, options.spacing)?;
+    let mut reduced = reduction::reduce(control, de, row_scale, &p, &start, options.spacing)?;
     let mut burns: Vec<(f64, [f64; 3])> = reduced
         .longitudes
         .iter()
-        .map(|&l| options.place(lambda0, l))
+        .map(|&l| options.place(scan.start(), l))
         .zip(reduced.dv.iter().copied())
         .collect();
     burns.sort_by(|a, b| a.0.total_cmp(&b.0));

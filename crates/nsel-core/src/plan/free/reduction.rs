@@ -43,25 +43,24 @@ pub(super) struct Reduced {
 }
 
 /// Newton's method from the burns `start` (longitude, size in m/s) and dual `dual` for the change
-/// `de` on the orbit of `control`. `None` if it does not converge, a burn's size turns
-/// non-positive, or a longitude moves by more than `max_move` (rad): the start was not near
-/// an optimum of that many burns.
+/// `de` on the orbit of `control`, in the rows equilibrated by `row_scale` (the D of
+/// [`crate::plan::ImpulseProblem::row_scale`], no row dropped). `None` if it does not converge, a
+/// burn's size turns non-positive, or a longitude moves by more than `max_move` (rad): the start
+/// was not near an optimum of that many burns.
 pub(super) fn reduce(
     control: &ControlPoly,
     de: &Vector5<f64>,
+    row_scale: &Vector5<f64>,
     dual: &Vector5<f64>,
     start: &[(f64, f64)],
     max_move: f64,
 ) -> Option<Reduced> {
     let k = start.len();
-    if k == 0 || k > MAX_BURNS {
+    let d = *row_scale;
+    if k == 0 || k > MAX_BURNS || d.iter().any(|x| !(x.is_finite() && *x > 0.0)) {
         return None;
     }
-    // Rows scaled to unit size: B~ = D B, de~ = D de, p~ = p / D, so that p . B = p~ . B~.
-    let d = control.row_sizes().map(|r| 1.0 / r);
-    if d.iter().any(|x| !x.is_finite()) {
-        return None;
-    }
+    // B~ = D B, de~ = D de, p~ = p / D, so that p . B = p~ . B~.
     let e = de.component_mul(&d);
     let mut p = dual.component_div(&d);
     let mut l: Vec<f64> = start.iter().map(|b| b.0).collect();
@@ -158,12 +157,8 @@ mod tests {
         let start = ex.initial.to_nonsingular().unwrap();
         let de = ex.target_elements().unwrap().error_from(&start);
         let b = control_matrix(&start, ex.burn_spacing, MU_EARTH).unwrap();
-        let grid = solve(
-            &ImpulseProblem::new(&b, &de).unwrap(),
-            &SolverOptions::default(),
-            None,
-        )
-        .unwrap();
+        let problem = ImpulseProblem::new(&b, &de).unwrap();
+        let grid = solve(&problem, &SolverOptions::default(), None).unwrap();
         // Example 3's grid optimum has burns at 190 and 195 deg (one cluster) and 360 deg.
         let control = ControlPoly::new(&start, MU_EARTH);
         let dual = Vector5::from_column_slice(&grid.dual);
@@ -177,7 +172,15 @@ mod tests {
             (192.5f64.to_radians(), sizes(30..45)),
             (360f64.to_radians(), sizes(65..72)),
         ];
-        let r = reduce(&control, &de, &dual, &burns, ex.burn_spacing).unwrap();
+        let r = reduce(
+            &control,
+            &de,
+            problem.row_scale(),
+            &dual,
+            &burns,
+            ex.burn_spacing,
+        )
+        .unwrap();
         assert!(r.steps <= 10, "{}", r.steps);
         let mut made = Vector5::zeros();
         for (&l, dv) in r.longitudes.iter().zip(&r.dv) {

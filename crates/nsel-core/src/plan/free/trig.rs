@@ -179,11 +179,6 @@ impl TrigPoly {
         out
     }
 
-    /// `F(l)`.
-    pub(super) fn value(&self, l: f64) -> f64 {
-        self.value_with(&Harmonics::at(l))
-    }
-
     /// `F` at the longitude whose harmonics are `h`.
     pub(super) fn value_with(&self, h: &Harmonics) -> f64 {
         (0..DEGREE).fold(self.a0, |f, j| f + self.a[j] * h.c[j] + self.b[j] * h.s[j])
@@ -202,7 +197,7 @@ mod tests {
         for l in [0.1, 1.7, -2.5, 40.0] {
             let d = p.derivatives(l);
             assert!((d[0] - exact(l)).abs() < 1e-14);
-            assert!((p.value(l) - exact(l)).abs() < 1e-14);
+            assert!((p.value_with(&Harmonics::at(l)) - exact(l)).abs() < 1e-14);
             let d1 = -2.0 * sin(l) - 3.0 * cos(3.0 * l) - sin(4.0 * l);
             assert!((d[1] - d1).abs() < 1e-13);
             let d3 = 2.0 * sin(l) + 27.0 * cos(3.0 * l) + 16.0 * sin(4.0 * l);
