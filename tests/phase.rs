@@ -338,13 +338,17 @@ fn a_phase_free_target_is_the_five_element_target() {
 /// examples' revolutions, both back ends: the bits of the total dv, of the total lower bound, and
 /// a fingerprint of the final elements (the bits of a, xi and lambda, xor-ed). Pinned again when
 /// the two-body flight began to carry the orbit across the slots between burns (issue #19): that
-/// moved the plans that have such slots by round-off (the later solves see the flown state).
+/// moved the plans that have such slots by round-off (the later solves see the flown state). And
+/// pinned again when the structured solver's end game became a Newton polish of the active burns
+/// (issue #19): the six structured entries moved, by at most 3.9e-12 relative except Example 3's
+/// shooting, 1.7e-10, where the shooting stopped at a final `a` error of 7e-9 m instead of 2e-8 m.
+/// The polished gaps are 0 to 1e-14 (they were 1e-12). The Clarabel entries did not move.
 const EXAMPLE_BITS: [(u32, Strategy, SolverKind, [u64; 3]); 12] = [
     (
         1,
         Strategy::Feedback,
         SolverKind::Structured,
-        [0x3fab79046c256ab2, 0x3fab79046c25674d, 0xbb3e6821717cb3ce],
+        [0x3fab79046c256e30, 0x3fab79046c256784, 0xbd5d21af1738fd7e],
     ),
     (
         1,
@@ -356,7 +360,7 @@ const EXAMPLE_BITS: [(u32, Strategy, SolverKind, [u64; 3]); 12] = [
         1,
         Strategy::Shooting,
         SolverKind::Structured,
-        [0x3fab79051c2b39af, 0x3fab79051c2b1ac2, 0xbd5e7d9617816c9c],
+        [0x3fab79051c2ac291, 0x3fab79051c2aba75, 0x3d2ac08cdbe2eb0c],
     ),
     (
         1,
@@ -368,7 +372,7 @@ const EXAMPLE_BITS: [(u32, Strategy, SolverKind, [u64; 3]); 12] = [
         2,
         Strategy::Feedback,
         SolverKind::Structured,
-        [0x402ee70ba8cd4f07, 0x402ee70ba8cd4858, 0xbd6f38e544ffa10b],
+        [0x402ee70ba8cd6540, 0x402ee70ba8cd653f, 0xbb6e2eca4af75a35],
     ),
     (
         2,
@@ -380,7 +384,7 @@ const EXAMPLE_BITS: [(u32, Strategy, SolverKind, [u64; 3]); 12] = [
         2,
         Strategy::Shooting,
         SolverKind::Structured,
-        [0x402eb5795705308d, 0x402eb57957052a29, 0x3d293c7f9a84b740],
+        [0x402eb57957052928, 0x402eb57957052928, 0xbd06c380609dd505],
     ),
     (
         2,
@@ -392,7 +396,7 @@ const EXAMPLE_BITS: [(u32, Strategy, SolverKind, [u64; 3]); 12] = [
         3,
         Strategy::Feedback,
         SolverKind::Structured,
-        [0x4030d407027189ca, 0x4030d40702716a03, 0x3efec6a8d782e43f],
+        [0x4030d40702716f8c, 0x4030d40702716f62, 0x3efec6a8d782f956],
     ),
     (
         3,
@@ -404,7 +408,7 @@ const EXAMPLE_BITS: [(u32, Strategy, SolverKind, [u64; 3]); 12] = [
         3,
         Strategy::Shooting,
         SolverKind::Structured,
-        [0x4030c3daa4ffae7e, 0x4030c3daa4ff958f, 0x3efec6a8e860fb99],
+        [0x4030c3daa50c3d4c, 0x4030c3daa50c3d4c, 0x3efec6a8e860f9db],
     ),
     (
         3,

@@ -99,8 +99,20 @@ fn mean_anomaly(n: &NonsingularElements, e: f64, varpi: f64) -> f64 {
 pub fn mean_longitude(n: &NonsingularElements) -> Result<f64> {
     n.validate()?;
     let (e, varpi) = (hypot(n.xi, n.eta), atan2(n.xi, n.eta));
-    let f = wrap_pi(n.lambda - varpi);
-    let l = n.lambda + (mean_anomaly(n, e, varpi) - f);
+    mean_longitude_at(n, n.lambda, e, varpi)
+}
+
+/// [`mean_longitude`] of `n` with its true longitude set to `lambda`, for valid elements of
+/// eccentricity `e` and longitude of periapsis `varpi` (computed once for many longitudes).
+pub(crate) fn mean_longitude_at(
+    n: &NonsingularElements,
+    lambda: f64,
+    e: f64,
+    varpi: f64,
+) -> Result<f64> {
+    require_finite("true longitude", lambda)?;
+    let f = wrap_pi(lambda - varpi);
+    let l = lambda + (mean_anomaly(&n.with_lambda(lambda), e, varpi) - f);
     require_finite_result("the mean longitude", &[l])?;
     Ok(l)
 }
@@ -117,7 +129,8 @@ fn validate_e(e: f64) -> Result<()> {
     Ok(())
 }
 
-fn validated(n: &NonsingularElements, mu: f64) -> Result<(f64, f64)> {
+/// The eccentricity and longitude of periapsis of valid elements `n`, with `mu` checked.
+pub(crate) fn validated(n: &NonsingularElements, mu: f64) -> Result<(f64, f64)> {
     n.validate()?;
     validate_mu(mu)?;
     Ok((hypot(n.xi, n.eta), atan2(n.xi, n.eta)))

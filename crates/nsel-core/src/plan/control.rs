@@ -55,15 +55,13 @@ pub fn burn_longitudes(lambda0: f64, spacing: f64) -> Result<Vec<f64>> {
 /// # Errors
 /// Invalid elements or `mu`; non-finite longitudes.
 pub fn burn_times(elements: &NonsingularElements, longitudes: &[f64], mu: f64) -> Result<Vec<f64>> {
-    validate_mu(mu)?;
-    let l0 = crate::kepler::mean_longitude(elements)?;
+    let (e, varpi) = crate::kepler::validated(elements, mu)?;
+    let mean_longitude = |lambda| crate::kepler::mean_longitude_at(elements, lambda, e, varpi);
+    let l0 = mean_longitude(elements.lambda)?;
     let n = elements.mean_motion(mu);
     longitudes
         .iter()
-        .map(|&lambda| {
-            crate::math::require_finite("burn longitude", lambda)?;
-            Ok((crate::kepler::mean_longitude(&elements.with_lambda(lambda))? - l0) / n)
-        })
+        .map(|&lambda| Ok((mean_longitude(lambda)? - l0) / n))
         .collect()
 }
 

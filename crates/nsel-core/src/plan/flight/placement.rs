@@ -74,7 +74,12 @@ pub(crate) fn orbit_placement<'a>(
         BurnLocations::Grid => {
             let b = control_matrix(start, config.burn_spacing, config.mu)?;
             let longitudes = burn_longitudes(start.lambda, config.burn_spacing)?;
-            let times = burn_times(start, &longitudes, config.mu)?;
+            // The burns' times only matter to time windows (48k instructions of a 600k plan).
+            let times = if config.limits.time_windows.is_always() {
+                Vec::new()
+            } else {
+                burn_times(start, &longitudes, config.mu)?
+            };
             Box::new(GridPlacement::new(
                 config,
                 &b,
@@ -128,7 +133,7 @@ pub(crate) struct GridPlacement<'a, const M: usize> {
 
 impl<'a, const M: usize> GridPlacement<'a, M> {
     /// Burns at `longitudes` and `times` (s after the leg's start, which is `t_start` s after the
-    /// plan's) with B = `b` (M x 3N), the windows of `config.limits` closing the slots outside
+    /// plan's; only read with time windows, see [`crate::plan::Limits::open_slots`]) with B = `b` (M x 3N), the windows of `config.limits` closing the slots outside
     /// them, rows within `negligible` dropped when the burns cannot move them.
     ///
     /// # Errors

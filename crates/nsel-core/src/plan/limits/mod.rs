@@ -402,17 +402,23 @@ impl Limits {
     }
 
     /// Which of the burns at these true longitudes (rad) and times (s since the plan's start, one
-    /// per burn) lie in a window of each kind.
+    /// per burn) lie in a window of each kind. Without time windows every burn is open in time,
+    /// and `times` is not read (it may be empty).
     pub fn open_slots(&self, longitudes: &[f64], times: &[f64]) -> OpenSlots {
+        let time = if self.time_windows.is_always() {
+            alloc::vec![true; longitudes.len()]
+        } else {
+            times
+                .iter()
+                .map(|&t| self.time_windows.contains(t))
+                .collect()
+        };
         OpenSlots {
             longitude: longitudes
                 .iter()
                 .map(|&l| self.windows.contains(l))
                 .collect(),
-            time: times
-                .iter()
-                .map(|&t| self.time_windows.contains(t))
-                .collect(),
+            time,
         }
     }
 

@@ -6,6 +6,7 @@ use alloc::vec::Vec;
 use nalgebra::{Cholesky, Const, SMatrix, SVector, Vector3, Vector4};
 
 use super::kkt::{PACKED_MAX, gram, normal_factor, unpack};
+use super::polish::{polish, worth_polishing};
 use super::soc::{Scaling, cone_step, det, jordan, jordan_solve, lift, tail};
 use super::working_set::{Member, Restricted, Restriction, regularize};
 use crate::{Error, Result, SolverStatus};
@@ -30,6 +31,8 @@ pub(super) struct Tolerance {
     pub(super) feas: f64,
     /// Iteration cap.
     pub(super) max_iter: u32,
+    /// Whether the Newton polish of [`super::polish`] may end the solve.
+    pub(super) polish: bool,
 }
 
 /// Iterate and scratch of one member in the interior-point method.
@@ -62,6 +65,8 @@ pub(super) struct Ipm<const M: usize> {
     /// `de - A x`, updated with each step.
     pub(super) residual: SVector<f64, M>,
     pub(super) iterations: u32,
+    /// Attempts of the Newton polish so far.
+    polish_tries: u32,
 }
 
 impl<const M: usize> Ipm<M> {
@@ -94,6 +99,7 @@ impl<const M: usize> Ipm<M> {
             cones,
             p: SVector::zeros(),
             iterations: 0,
+            polish_tries: 0,
         })
     }
 
@@ -105,6 +111,12 @@ impl<const M: usize> Ipm<M> {
             let cost: f64 = self.cones.iter().map(|c| c.x[0]).sum();
             if self.converged(r, gap / cost, tol.gap, tol.feas) {
                 return Ok(());
+            }
+            if worth_polishing(gap / cost, &tol, self.polish_tries) {
+                self.polish_tries += 1;
+                if self.adopt_polish(r, tol) {
+                    return Ok(());
+                }
             }
             if self.iterations >= tol.max_iter {
                 return Err(Error::Solver {
@@ -124,6 +136,21 @@ impl<const M: usize> Ipm<M> {
                 };
             }
         }
+    }
+
+    /// Tries the Newton polish of the active burns ([`polish`]); on success its point replaces
+    /// the iterate.
+    fn adopt_polish(&mut self, r: &Restriction<M>, tol: Tolerance) -> bool {
+        let x: Vec<Vector4<f64>> = self.cones.iter().map(|c| c.x).collect();
+        let Some(polished) = polish(r, &x, &self.p, tol) else {
+            return false;
+        };
+        for (c, x) in self.cones.iter_mut().zip(polished.x) {
+            c.x = x;
+        }
+        self.p = polished.p;
+        self.residual = residual(r.members, &self.cones, &r.de);
+        true
     }
 
     /// Whether the relative gap is within `gap_limit` and the residual within `residual_limit`;

@@ -24,6 +24,11 @@
 //! solution's dual) seeds the full set of burns directly, from the peaks of `||B_j^T p||` over
 //! all burns.
 //!
+//! The final solves end with Newton's method on the optimality conditions of the active burns
+//! (`polish`), once the interior-point gap is below 1e-4: it converges quadratically where the
+//! interior-point method gains one or two digits an iteration, and it falls back on the
+//! interior-point method whenever its point is not optimal to the tolerances.
+//!
 //! Then p is dual feasible for every burn and the restricted primal satisfies `B v = de`, so
 //! [`ImpulseProblem::finish`] certifies the pair.
 //!
@@ -46,7 +51,7 @@
 //! # Layout
 //! One file per part: `grids` (the nested burn grids), `scan` (scores, local maxima,
 //! neighbourhoods and ladders), `working_set` (the members of S, the trust region and the span
-//! logic), `ipm` (the interior-point iteration), `kkt` (the packed normal matrix and its Cholesky
+//! logic), `ipm` (the interior-point iteration), `polish` (its Newton end game), `kkt` (the packed normal matrix and its Cholesky
 //! factor) and `soc` (Nesterov-Todd scaling, Jordan algebra and cone steps). This file holds the
 //! options, the entry point and the outer loop over grids and rounds.
 
@@ -54,6 +59,7 @@ pub mod capped;
 mod grids;
 mod ipm;
 mod kkt;
+mod polish;
 mod scan;
 mod soc;
 mod working_set;
@@ -89,6 +95,7 @@ const FACE: f64 = 100.0;
 /// a few 1e-12).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(default))]
 pub struct StructuredOptions {
     /// Relative duality gap to which the restricted SOCP over all burns' grid is solved; also the
     /// tolerance on the dual violations `||B_j^T p|| - 1` of the final scan. The certified relative
@@ -101,6 +108,10 @@ pub struct StructuredOptions {
     pub max_iter: u32,
     /// Rounds (restricted solve + scan) over all grids. Default 100.
     pub max_rounds: u32,
+    /// Whether the final solves end with Newton's method on the active burns' optimality
+    /// conditions once the interior-point gap is below 1e-4 (see `polish.rs`); off, the
+    /// interior-point method runs to `tol_gap`. The two agree to the tolerances. Default true.
+    pub polish: bool,
 }
 
 impl Default for StructuredOptions {
@@ -110,6 +121,7 @@ impl Default for StructuredOptions {
             tol_feas: 1e-12,
             max_iter: 100,
             max_rounds: 100,
+            polish: true,
         }
     }
 }
@@ -181,8 +193,14 @@ pub fn solve_structured<const M: usize>(
     let face: Vec<usize> = (0..grid.len)
         .filter(|&k| search.scores[k] >= level)
         .collect();
+    // The polish would pick one optimal split (a vertex of the face): the centre is the
+    // interior-point method's.
     if set.insert(search.b, grid, &face) > 0 {
-        restricted = search.converge(&mut set, grid, fine)?;
+        let centred = Tolerance {
+            polish: false,
+            ..fine
+        };
+        restricted = search.converge(&mut set, grid, centred)?;
     }
     // The last scan scored every burn against this dual, in the order `finish` would.
     let dual_norm2_max = search.scores.iter().copied().fold(0.0, f64::max);
@@ -231,6 +249,7 @@ struct Search<'a, const M: usize> {
     de: &'a SVector<f64, M>,
     max_iter: u32,
     max_rounds: u32,
+    polish: bool,
     scores: Vec<f64>,
     iterations: u32,
     rounds: u32,
@@ -244,6 +263,7 @@ impl<'a, const M: usize> Search<'a, M> {
             de: problem.scaled_target(),
             max_iter: options.max_iter,
             max_rounds: options.max_rounds,
+            polish: options.polish,
             scores: Vec::with_capacity(problem.burns()),
             iterations: 0,
             rounds: 0,
@@ -256,6 +276,7 @@ impl<'a, const M: usize> Search<'a, M> {
             gap,
             feas,
             max_iter: self.max_iter,
+            polish: self.polish,
         }
     }
 

@@ -111,28 +111,13 @@ impl<const M: usize> WorkingSet<M> {
     /// otherwise the trust region joins the burns.
     pub(super) fn restriction(&self, de: &SVector<f64, M>) -> Restriction<'_, M> {
         let burns = &self.members[Self::TRUST..];
-        let gram: SMatrix<f64, M, M> = unpack(&gram(burns));
-        // The common case, cheaply: Cholesky pivots well away from zero.
-        let spans = cholesky(gram).is_ok_and(|c| {
-            let d = c.l_dirty().diagonal();
-            d.min() * d.min() > SPAN_PIVOT * d.max() * d.max()
-        });
-        if spans {
+        let Some(null) = unspanned(&unpack(&gram(burns))) else {
             return Restriction {
                 members: burns,
                 de: *de,
                 null: SMatrix::zeros(),
             };
-        }
-        let (eigenvalues, eigenvectors) = symmetric_eigen(&gram);
-        let top = eigenvalues.amax();
-        let mut null = SMatrix::<f64, M, M>::zeros();
-        for (k, &l) in eigenvalues.iter().enumerate() {
-            if l <= SPAN_RATIO * top {
-                let u = eigenvectors.column(k);
-                null += u * u.transpose();
-            }
-        }
+        };
         let off = null * de;
         if off.amax() <= SPAN_RESIDUAL * de.amax() {
             Restriction {
@@ -236,6 +221,29 @@ impl<const M: usize> WorkingSet<M> {
         }
         v
     }
+}
+
+/// The projector onto the directions a Gram matrix `sum_j B_j B_j^T` does not span (its
+/// eigenvalues below [`SPAN_RATIO`] of the largest), or `None` when it spans them all; the common
+/// case is decided cheaply, by Cholesky pivots above [`SPAN_PIVOT`] of the largest.
+pub(super) fn unspanned<const M: usize>(gram: &SMatrix<f64, M, M>) -> Option<SMatrix<f64, M, M>> {
+    let spans = cholesky(*gram).is_ok_and(|c| {
+        let d = c.l_dirty().diagonal();
+        d.min() * d.min() > SPAN_PIVOT * d.max() * d.max()
+    });
+    if spans {
+        return None;
+    }
+    let (eigenvalues, eigenvectors) = symmetric_eigen(gram);
+    let top = eigenvalues.amax();
+    let mut null = SMatrix::<f64, M, M>::zeros();
+    for (k, &l) in eigenvalues.iter().enumerate() {
+        if l <= SPAN_RATIO * top {
+            let u = eigenvectors.column(k);
+            null += u * u.transpose();
+        }
+    }
+    Some(null)
 }
 
 /// The solution of a restricted SOCP.

@@ -1,0 +1,274 @@
+//! The end game of a restricted solve: Newton's method on the optimality conditions of the
+//! active burns, which converges quadratically where the interior-point method gains a digit or
+//! two per iteration.
+//!
+//! Once the interior-point gap is small, the active burns A are those whose weight `t_j` exceeds
+//! their dual slack `1 - ||B_j^T p||` (complementarity drives one of the two to zero). At the
+//! optimum of the restricted SOCP each active burn points along its primer, `v_j = s_j B_j^T p`
+//! with `s_j > 0` and `||B_j^T p|| = 1`, and the burns meet the target. That is `M + k` equations
+//! in `(p, s)`,
+//!
+//! ```text
+//! sum_j s_j G_j p = de,    (p^T G_j p - 1) / 2 = 0   (j in A),    G_j = B_j B_j^T,
+//! ```
+//!
+//! with the symmetric Jacobian `[[sum_j s_j G_j, G_j p], [(G_j p)^T, 0]]`: the Karush-Kuhn-Tucker
+//! system of the SOCP with its cones fixed (the local reduction of semi-infinite programming,
+//! Hettich & Kortanek 1993, SIAM Review 35(3), Sec 7.2, on a finite set). It is nonsingular at a
+//! nondegenerate optimum (at most M active burns whose `G_j p` are independent) whose active
+//! burns span the element space; where they do not (one burn, or burns in one plane), the
+//! directions they leave out are held fixed, as the interior-point method's `null` does.
+//!
+//! The polish is only accepted when its point is optimal for the restricted problem to the
+//! solve's tolerances: every `s_j > 0`, the residual within `tol.feas`, and every member's
+//! `||B_j^T p||` within `1 + tol.gap`. A wrong guess of A, a degenerate optimum (a face of
+//! optimal splits, where the Jacobian is singular) or a stalled Newton iteration leaves the
+//! interior-point iterate as it was, and the interior-point method goes on.
+
+use alloc::vec::Vec;
+
+use nalgebra::{SMatrix, SVector, Vector4};
+
+use super::ipm::Tolerance;
+use super::kkt::unpack;
+use super::soc::lift;
+use super::working_set::{Member, Restriction, unspanned};
+use crate::math::sqrt;
+use crate::plan::rows::MAX_ROWS;
+
+/// The interior-point method tries the polish once its relative gap is below this, at most
+/// [`POLISH_TRIES`] times (once per iteration), and only in a solve to a gap below
+/// [`POLISH_TARGET`].
+const POLISH_GAP: f64 = 1e-4;
+/// The coarse grids' solves, to 1e-5 and 1e-3, end within an iteration of [`POLISH_GAP`] anyway.
+const POLISH_TARGET: f64 = 1e-8;
+/// Polish attempts per interior-point solve.
+const POLISH_TRIES: u32 = 3;
+/// Newton iterations per polish at most (from a gap of 1e-4 it needs three or four).
+const MAX_NEWTON: usize = 8;
+/// The Newton iteration has converged when its step is below this, relative to the iterate: the
+/// error after that step is of the order of its square, below round-off.
+const STEP_TOL: f64 = 1e-9;
+/// Smallest pivot of the Jacobian's elimination, relative to its largest entry: below it the
+/// optimum is treated as degenerate and left to the interior-point method.
+const PIVOT_RATIO: f64 = 1e-10;
+/// Changes of the active set per polish at most.
+const MAX_CHANGES: usize = 4;
+
+/// Whether an interior-point solve to `tol`, at the relative gap `relative_gap` after `tries`
+/// attempts, should try the polish.
+pub(super) fn worth_polishing(relative_gap: f64, tol: &Tolerance, tries: u32) -> bool {
+    tol.polish && relative_gap <= POLISH_GAP && tol.gap <= POLISH_TARGET && tries < POLISH_TRIES
+}
+
+/// The polished point of a restricted problem: the cone variables of every member (zero for the
+/// inactive ones) and the dual.
+pub(super) struct Polished<const M: usize> {
+    pub(super) x: Vec<Vector4<f64>>,
+    pub(super) p: SVector<f64, M>,
+}
+
+/// Newton's method on the optimality conditions of the active burns, from the interior-point
+/// iterate (`x`, `p`) of the restriction `r`; `None` unless its point meets `tol` (see the module
+/// doc). Only restrictions of burns whose dual is not confined to a subspace are polished.
+///
+/// From each guess of A in turn ([`first_guesses`]), a burn whose size comes out negative leaves
+/// A and the worst violated member joins it, up to [`MAX_CHANGES`] times.
+pub(super) fn polish<const M: usize>(
+    r: &Restriction<M>,
+    x: &[Vector4<f64>],
+    p: &SVector<f64, M>,
+    tol: Tolerance,
+) -> Option<Polished<M>> {
+    if r.null.iter().any(|&v| v != 0.0) || r.members.iter().any(|m| m.burn.is_none()) {
+        return None;
+    }
+    let limit = (1.0 + tol.gap) * (1.0 + tol.gap);
+    let (slack, peaks) = first_guesses(r.members, x, p);
+    let second = (peaks != slack).then_some(peaks);
+    core::iter::once(slack)
+        .chain(second)
+        .filter(|guess| !guess.is_empty() && guess.len() <= M)
+        .find_map(|guess| {
+            let mut active: Vec<(usize, f64)> = guess.into_iter().map(|j| (j, x[j][0])).collect();
+            let mut p = *p;
+            for _ in 0..=MAX_CHANGES {
+                newton(r.members, &r.de, &mut active, &mut p)?;
+                if let Some(worst) = active
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, a)| a.1 <= 0.0)
+                    .min_by(|a, b| a.1.1.total_cmp(&b.1.1))
+                    .map(|(i, _)| i)
+                {
+                    active.remove(worst);
+                    if active.is_empty() {
+                        return None;
+                    }
+                    continue;
+                }
+                let violated = (0..r.members.len())
+                    .map(|j| (j, r.members[j].block.tr_mul(&p).norm_squared()))
+                    .filter(|&(j, u2)| u2 > limit && active.iter().all(|a| a.0 != j))
+                    .max_by(|a, b| a.1.total_cmp(&b.1).then(b.0.cmp(&a.0)));
+                match violated {
+                    Some(_) if active.len() == M => return None,
+                    Some((j, _)) => active.push((j, 0.0)),
+                    None => return accept(r, &active, p, tol),
+                }
+            }
+            None
+        })
+}
+
+/// Two guesses of the active members. The first: those whose weight `t_j` exceeds their dual
+/// slack `(1 - ||B_j^T p||)` times the cost (complementarity drives one of the two to zero). On a
+/// fine grid the interior-point method spreads an active burn's weight over its neighbours,
+/// whose `||B_j^T p||` are nearly equal, and the slack takes them all; so the second keeps only
+/// those that are local maxima of the weight over the members in burn order (cyclically).
+/// Each is in member order.
+fn first_guesses<const M: usize>(
+    members: &[Member<M>],
+    x: &[Vector4<f64>],
+    p: &SVector<f64, M>,
+) -> (Vec<usize>, Vec<usize>) {
+    let cost: f64 = x.iter().map(|xj| xj[0]).sum();
+    let slack: Vec<usize> = (0..members.len())
+        .filter(|&j| x[j][0] > cost * (1.0 - members[j].block.tr_mul(p).norm()))
+        .collect();
+    let mut by_burn: Vec<usize> = (0..members.len()).collect();
+    by_burn.sort_by_key(|&j| members[j].burn);
+    let n = by_burn.len();
+    let weight = |i: usize| x[by_burn[i % n]][0];
+    let mut peaks: Vec<usize> = (0..n)
+        .filter(|&i| weight(i) >= weight(i + n - 1) && weight(i) > weight(i + 1))
+        .map(|i| by_burn[i])
+        .filter(|j| slack.contains(j))
+        .collect();
+    peaks.sort_unstable();
+    (slack, peaks)
+}
+
+/// Newton's method on the optimality conditions of the burns `active` (member index, size
+/// `s_j`), updating the sizes and `p` in place; `None` if the Jacobian is singular to
+/// [`PIVOT_RATIO`] or the iteration does not converge within [`MAX_NEWTON`] steps.
+fn newton<const M: usize>(
+    members: &[Member<M>],
+    de: &SVector<f64, M>,
+    active: &mut [(usize, f64)],
+    p: &mut SVector<f64, M>,
+) -> Option<()> {
+    let k = active.len();
+    let n = M + k;
+    // Directions of p that no active burn sees (one burn, or burns in one plane) leave the
+    // Jacobian singular: the optimal dual is not unique there. They are held where the
+    // interior-point method left them (the inactive burns' feasibility is checked after).
+    let active_gram = active
+        .iter()
+        .fold(SMatrix::<f64, M, M>::zeros(), |g, &(j, _)| {
+            g + unpack::<M>(&members[j].gram)
+        });
+    let null = unspanned(&active_gram);
+    for _ in 0..MAX_NEWTON {
+        let mut jacobian = [[0.0; SYSTEM]; SYSTEM];
+        let mut f = [0.0; SYSTEM];
+        let mut moved = -de;
+        for (i, &(j, si)) in active.iter().enumerate() {
+            let gram = unpack::<M>(&members[j].gram);
+            let gp = gram * *p;
+            moved += gp * si;
+            for r in 0..M {
+                for c in 0..M {
+                    jacobian[r][c] += si * gram[(r, c)];
+                }
+                jacobian[r][M + i] = gp[r];
+                jacobian[M + i][r] = gp[r];
+            }
+            f[M + i] = 0.5 * (p.dot(&gp) - 1.0);
+        }
+        if let Some(null) = &null {
+            let rho = (0..M).fold(0.0f64, |m, i| m.max(jacobian[i][i]));
+            for r in 0..M {
+                for c in 0..M {
+                    jacobian[r][c] += rho * null[(r, c)];
+                }
+            }
+        }
+        f[..M].copy_from_slice(moved.as_slice());
+        solve_dense(&mut jacobian, &mut f, n)?;
+        let step = &f[..n];
+        if !step.iter().all(|d| d.is_finite()) {
+            return None;
+        }
+        for (pi, d) in p.iter_mut().zip(&step[..M]) {
+            *pi -= d;
+        }
+        for (a, d) in active.iter_mut().zip(&step[M..]) {
+            a.1 -= d;
+        }
+        let size = active.iter().fold(p.amax(), |m, a| m.max(a.1.abs()));
+        if step.iter().fold(0.0f64, |m, d| m.max(d.abs())) <= STEP_TOL * size {
+            return Some(());
+        }
+    }
+    None
+}
+
+/// Room for the Newton system: M rows of p and at most M sizes.
+const SYSTEM: usize = 2 * MAX_ROWS;
+
+/// Solves `a z = b` for the leading n x n block in place (z in `b`) by Gaussian elimination with
+/// partial pivoting; `None` when a pivot falls below [`PIVOT_RATIO`] of the largest entry.
+fn solve_dense(a: &mut [[f64; SYSTEM]; SYSTEM], b: &mut [f64; SYSTEM], n: usize) -> Option<()> {
+    let top = a[..n]
+        .iter()
+        .flat_map(|row| row[..n].iter())
+        .fold(0.0f64, |m, v| m.max(v.abs()));
+    for c in 0..n {
+        let pivot =
+            (c..n).max_by(|&i, &j| a[i][c].abs().total_cmp(&a[j][c].abs()).then(j.cmp(&i)))?;
+        if a[pivot][c].abs() <= PIVOT_RATIO * top {
+            return None;
+        }
+        a.swap(c, pivot);
+        b.swap(c, pivot);
+        let (upper, lower) = a.split_at_mut(c + 1);
+        let row = &upper[c];
+        for (r, below) in lower[..n - c - 1].iter_mut().enumerate() {
+            let factor = below[c] / row[c];
+            if factor != 0.0 {
+                for (x, &y) in below[c..n].iter_mut().zip(&row[c..n]) {
+                    *x -= factor * y;
+                }
+                b[c + 1 + r] -= factor * b[c];
+            }
+        }
+    }
+    for c in (0..n).rev() {
+        let sum: f64 = (c + 1..n).map(|k| a[c][k] * b[k]).sum();
+        b[c] = (b[c] - sum) / a[c][c];
+    }
+    Some(())
+}
+
+/// The polished point of the burns `active` and the dual `p`, if it meets the restricted
+/// problem's tolerances: residual, gap and (checked by the caller) dual feasibility.
+fn accept<const M: usize>(
+    r: &Restriction<M>,
+    active: &[(usize, f64)],
+    p: SVector<f64, M>,
+    tol: Tolerance,
+) -> Option<Polished<M>> {
+    let mut x = alloc::vec![Vector4::zeros(); r.members.len()];
+    let mut residual = r.de;
+    for &(j, sj) in active {
+        let block = &r.members[j].block;
+        let v = block.tr_mul(&p) * sj;
+        residual -= block * v;
+        x[j] = lift(sqrt(v.norm_squared()), &v);
+    }
+    let cost: f64 = x.iter().map(|xj| xj[0]).sum();
+    let gap = (cost - p.dot(&r.de)).abs() / cost;
+    let finite = x.iter().all(|xj| xj.iter().all(|v| v.is_finite()));
+    (finite && residual.amax() <= tol.feas && gap <= tol.gap).then_some(Polished { x, p })
+}
