@@ -6,7 +6,7 @@ use alloc::vec::Vec;
 use nalgebra::{Cholesky, Const, SMatrix, SVector, Vector3, Vector4};
 
 use super::kkt::{PACKED_MAX, gram, normal_factor, unpack};
-use super::polish::{polish, worth_polishing};
+use super::polish::{NEWTON_BUDGET, polish, worth_polishing};
 use super::soc::{Scaling, cone_step, det, jordan, jordan_solve, lift, tail};
 use super::working_set::{Member, Restricted, Restriction, regularize};
 use crate::{Error, Result, SolverStatus};
@@ -67,6 +67,8 @@ pub(super) struct Ipm<const M: usize> {
     pub(super) iterations: u32,
     /// Attempts of the Newton polish so far.
     polish_tries: u32,
+    /// Newton steps the polish has left.
+    newton_budget: u32,
 }
 
 impl<const M: usize> Ipm<M> {
@@ -100,6 +102,7 @@ impl<const M: usize> Ipm<M> {
             p: SVector::zeros(),
             iterations: 0,
             polish_tries: 0,
+            newton_budget: NEWTON_BUDGET,
         })
     }
 
@@ -142,7 +145,7 @@ impl<const M: usize> Ipm<M> {
     /// the iterate.
     fn adopt_polish(&mut self, r: &Restriction<M>, tol: Tolerance) -> bool {
         let x: Vec<Vector4<f64>> = self.cones.iter().map(|c| c.x).collect();
-        let Some(polished) = polish(r, &x, &self.p, tol) else {
+        let Some(polished) = polish(r, &x, &self.p, tol, &mut self.newton_budget) else {
             return false;
         };
         for (c, x) in self.cones.iter_mut().zip(polished.x) {

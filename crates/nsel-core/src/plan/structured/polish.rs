@@ -44,8 +44,13 @@ const POLISH_GAP: f64 = 1e-4;
 const POLISH_TARGET: f64 = 1e-8;
 /// Polish attempts per interior-point solve.
 const POLISH_TRIES: u32 = 3;
-/// Newton iterations per polish at most (from a gap of 1e-4 it needs three or four).
-const MAX_NEWTON: usize = 8;
+/// Newton steps per interior-point solve, over all its attempts, guesses and active sets: a
+/// successful polish takes three or four, and the failures (on fine grids, where neighbouring
+/// burns are nearly parallel and the active set is hard to guess) must stay cheap next to the
+/// interior-point iterations they would save.
+pub(super) const NEWTON_BUDGET: u32 = 12;
+/// Newton iterations per active set at most (from a gap of 1e-4 it needs three or four).
+const MAX_NEWTON: usize = 6;
 /// The Newton iteration has converged when its step is below this, relative to the iterate: the
 /// error after that step is of the order of its square, below round-off.
 const STEP_TOL: f64 = 1e-9;
@@ -53,7 +58,7 @@ const STEP_TOL: f64 = 1e-9;
 /// optimum is treated as degenerate and left to the interior-point method.
 const PIVOT_RATIO: f64 = 1e-10;
 /// Changes of the active set per polish at most.
-const MAX_CHANGES: usize = 4;
+const MAX_CHANGES: usize = 2;
 
 /// Whether an interior-point solve to `tol`, at the relative gap `relative_gap` after `tries`
 /// attempts, should try the polish.
@@ -79,6 +84,7 @@ pub(super) fn polish<const M: usize>(
     x: &[Vector4<f64>],
     p: &SVector<f64, M>,
     tol: Tolerance,
+    budget: &mut u32,
 ) -> Option<Polished<M>> {
     if r.null.iter().any(|&v| v != 0.0) || r.members.iter().any(|m| m.burn.is_none()) {
         return None;
@@ -93,7 +99,7 @@ pub(super) fn polish<const M: usize>(
             let mut active: Vec<(usize, f64)> = guess.into_iter().map(|j| (j, x[j][0])).collect();
             let mut p = *p;
             for _ in 0..=MAX_CHANGES {
-                newton(r.members, &r.de, &mut active, &mut p)?;
+                newton(r.members, &r.de, &mut active, &mut p, budget)?;
                 if let Some(worst) = active
                     .iter()
                     .enumerate()
@@ -151,12 +157,14 @@ fn first_guesses<const M: usize>(
 
 /// Newton's method on the optimality conditions of the burns `active` (member index, size
 /// `s_j`), updating the sizes and `p` in place; `None` if the Jacobian is singular to
-/// [`PIVOT_RATIO`] or the iteration does not converge within [`MAX_NEWTON`] steps.
+/// [`PIVOT_RATIO`], a step fails to halve the one before, or the iteration does not converge
+/// within [`MAX_NEWTON`] steps or the `budget` of steps left.
 fn newton<const M: usize>(
     members: &[Member<M>],
     de: &SVector<f64, M>,
     active: &mut [(usize, f64)],
     p: &mut SVector<f64, M>,
+    budget: &mut u32,
 ) -> Option<()> {
     let k = active.len();
     let n = M + k;
@@ -169,7 +177,9 @@ fn newton<const M: usize>(
             g + unpack::<M>(&members[j].gram)
         });
     let null = unspanned(&active_gram);
+    let mut last = f64::INFINITY;
     for _ in 0..MAX_NEWTON {
+        *budget = budget.checked_sub(1)?;
         let mut jacobian = [[0.0; SYSTEM]; SYSTEM];
         let mut f = [0.0; SYSTEM];
         let mut moved = -de;
@@ -207,9 +217,16 @@ fn newton<const M: usize>(
             a.1 -= d;
         }
         let size = active.iter().fold(p.amax(), |m, a| m.max(a.1.abs()));
-        if step.iter().fold(0.0f64, |m, d| m.max(d.abs())) <= STEP_TOL * size {
+        let length = step.iter().fold(0.0f64, |m, d| m.max(d.abs()));
+        if length <= STEP_TOL * size {
             return Some(());
         }
+        // Converging quadratically, each step is far shorter than the one before; one that is
+        // not means a wrong active set or a start outside the basin.
+        if length > 0.5 * last {
+            return None;
+        }
+        last = length;
     }
     None
 }
