@@ -51,9 +51,10 @@
 //! # Layout
 //! One file per part: `grids` (the nested burn grids), `scan` (scores, local maxima,
 //! neighbourhoods and ladders), `working_set` (the members of S, the trust region and the span
-//! logic), `ipm` (the interior-point iteration), `polish` (its Newton end game), `kkt` (the packed normal matrix and its Cholesky
-//! factor) and `soc` (Nesterov-Todd scaling, Jordan algebra and cone steps). This file holds the
-//! options, the entry point and the outer loop over grids and rounds.
+//! logic), `ipm` (the interior-point iteration), `polish` (its Newton end game), `kkt` (the packed
+//! normal matrix and its Cholesky factor) and `soc` (Nesterov-Todd scaling, Jordan algebra and
+//! cone steps). This file holds the options, the entry point and the outer loop over grids and
+//! rounds.
 
 pub mod capped;
 mod grids;
