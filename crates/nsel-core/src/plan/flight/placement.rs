@@ -133,8 +133,9 @@ pub(crate) struct GridPlacement<'a, const M: usize> {
 
 impl<'a, const M: usize> GridPlacement<'a, M> {
     /// Burns at `longitudes` and `times` (s after the leg's start, which is `t_start` s after the
-    /// plan's; only read with time windows, see [`crate::plan::Limits::open_slots`]) with B = `b` (M x 3N), the windows of `config.limits` closing the slots outside
-    /// them, rows within `negligible` dropped when the burns cannot move them.
+    /// plan's; only read with time windows, see [`crate::plan::Limits::open_slots`]) with B = `b`
+    /// (M x 3N), the windows of `config.limits` closing the slots outside them, rows within
+    /// `negligible` dropped when the burns cannot move them.
     ///
     /// # Errors
     /// As [`LimitedProblem::new`].

@@ -32,7 +32,7 @@ use nalgebra::{SMatrix, SVector, Vector4};
 use super::ipm::Tolerance;
 use super::kkt::unpack;
 use super::soc::lift;
-use super::working_set::{Member, Restriction, unspanned};
+use super::working_set::{Member, Restriction, regularize, unspanned};
 use crate::math::sqrt;
 use crate::plan::rows::MAX_ROWS;
 
@@ -171,37 +171,34 @@ fn newton<const M: usize>(
     // Directions of p that no active burn sees (one burn, or burns in one plane) leave the
     // Jacobian singular: the optimal dual is not unique there. They are held where the
     // interior-point method left them (the inactive burns' feasibility is checked after).
-    let active_gram = active
+    let grams: Vec<SMatrix<f64, M, M>> = active
         .iter()
-        .fold(SMatrix::<f64, M, M>::zeros(), |g, &(j, _)| {
-            g + unpack::<M>(&members[j].gram)
-        });
-    let null = unspanned(&active_gram);
+        .map(|&(j, _)| unpack(&members[j].gram))
+        .collect();
+    let null = unspanned(&grams.iter().sum());
     let mut last = f64::INFINITY;
     for _ in 0..MAX_NEWTON {
         *budget = budget.checked_sub(1)?;
         let mut jacobian = [[0.0; SYSTEM]; SYSTEM];
         let mut f = [0.0; SYSTEM];
         let mut moved = -de;
-        for (i, &(j, si)) in active.iter().enumerate() {
-            let gram = unpack::<M>(&members[j].gram);
+        let mut h = SMatrix::<f64, M, M>::zeros();
+        for (i, (gram, &(_, si))) in grams.iter().zip(active.iter()).enumerate() {
             let gp = gram * *p;
             moved += gp * si;
-            for r in 0..M {
-                for c in 0..M {
-                    jacobian[r][c] += si * gram[(r, c)];
-                }
-                jacobian[r][M + i] = gp[r];
-                jacobian[M + i][r] = gp[r];
+            h += gram * si;
+            for (r, &g) in gp.iter().enumerate() {
+                jacobian[r][M + i] = g;
+                jacobian[M + i][r] = g;
             }
             f[M + i] = 0.5 * (p.dot(&gp) - 1.0);
         }
         if let Some(null) = &null {
-            let rho = (0..M).fold(0.0f64, |m, i| m.max(jacobian[i][i]));
-            for r in 0..M {
-                for c in 0..M {
-                    jacobian[r][c] += rho * null[(r, c)];
-                }
+            h = regularize(h, null);
+        }
+        for (r, row) in jacobian[..M].iter_mut().enumerate() {
+            for (c, x) in row[..M].iter_mut().enumerate() {
+                *x = h[(r, c)];
             }
         }
         f[..M].copy_from_slice(moved.as_slice());
