@@ -372,7 +372,7 @@ const EXAMPLE_BITS: [(u32, Strategy, SolverKind, [u64; 3]); 12] = [
         2,
         Strategy::Feedback,
         SolverKind::Structured,
-        [0x402ee70ba8cd6540, 0x402ee70ba8cd653f, 0xbb6e2eca4af75a35],
+        [0x402ee70ba8cd5c90, 0x402ee70ba8cd5c30, 0xbd0d2e236644a81e],
     ),
     (
         2,

@@ -44,7 +44,7 @@ const POLISH_GAP: f64 = 1e-4;
 const POLISH_TARGET: f64 = 1e-8;
 /// Polish attempts per interior-point solve.
 const POLISH_TRIES: u32 = 3;
-/// Newton steps per interior-point solve, over all its attempts, guesses and active sets: a
+/// Newton steps per interior-point solve, over all its attempts and active sets: a
 /// successful polish takes three or four, and the failures (on fine grids, where neighbouring
 /// burns are nearly parallel and the active set is hard to guess) must stay cheap next to the
 /// interior-point iterations they would save.
@@ -77,8 +77,8 @@ pub(super) struct Polished<const M: usize> {
 /// iterate (`x`, `p`) of the restriction `r`; `None` unless its point meets `tol` (see the module
 /// doc). Only restrictions of burns whose dual is not confined to a subspace are polished.
 ///
-/// From each guess of A in turn ([`first_guesses`]), a burn whose size comes out negative leaves
-/// A and the worst violated member joins it, up to [`MAX_CHANGES`] times.
+/// From the first guess of A ([`first_guess`]), a burn whose size comes out negative leaves A
+/// and the worst violated member joins it, up to [`MAX_CHANGES`] times.
 pub(super) fn polish<const M: usize>(
     r: &Restriction<M>,
     x: &[Vector4<f64>],
@@ -90,69 +90,56 @@ pub(super) fn polish<const M: usize>(
         return None;
     }
     let limit = (1.0 + tol.gap) * (1.0 + tol.gap);
-    let (slack, peaks) = first_guesses(r.members, x, p);
-    let second = (peaks != slack).then_some(peaks);
-    core::iter::once(slack)
-        .chain(second)
-        .filter(|guess| !guess.is_empty() && guess.len() <= M)
-        .find_map(|guess| {
-            let mut active: Vec<(usize, f64)> = guess.into_iter().map(|j| (j, x[j][0])).collect();
-            let mut p = *p;
-            for _ in 0..=MAX_CHANGES {
-                newton(r.members, &r.de, &mut active, &mut p, budget)?;
-                if let Some(worst) = active
-                    .iter()
-                    .enumerate()
-                    .filter(|(_, a)| a.1 <= 0.0)
-                    .min_by(|a, b| a.1.1.total_cmp(&b.1.1))
-                    .map(|(i, _)| i)
-                {
-                    active.remove(worst);
-                    if active.is_empty() {
-                        return None;
-                    }
-                    continue;
-                }
-                let violated = (0..r.members.len())
-                    .map(|j| (j, r.members[j].block.tr_mul(&p).norm_squared()))
-                    .filter(|&(j, u2)| u2 > limit && active.iter().all(|a| a.0 != j))
-                    .max_by(|a, b| a.1.total_cmp(&b.1).then(b.0.cmp(&a.0)));
-                match violated {
-                    Some(_) if active.len() == M => return None,
-                    Some((j, _)) => active.push((j, 0.0)),
-                    None => return accept(r, &active, p, tol),
-                }
+    let guess = first_guess(r.members, x, p);
+    if guess.is_empty() || guess.len() > M {
+        return None;
+    }
+    let mut active: Vec<(usize, f64)> = guess.into_iter().map(|j| (j, x[j][0])).collect();
+    let mut p = *p;
+    for _ in 0..=MAX_CHANGES {
+        newton(r.members, &r.de, &mut active, &mut p, budget)?;
+        if let Some(worst) = active
+            .iter()
+            .enumerate()
+            .filter(|(_, a)| a.1 <= 0.0)
+            .min_by(|a, b| a.1.1.total_cmp(&b.1.1))
+            .map(|(i, _)| i)
+        {
+            active.remove(worst);
+            if active.is_empty() {
+                return None;
             }
-            None
-        })
+            continue;
+        }
+        let violated = (0..r.members.len())
+            .map(|j| (j, r.members[j].block.tr_mul(&p).norm_squared()))
+            .filter(|&(j, u2)| u2 > limit && active.iter().all(|a| a.0 != j))
+            .max_by(|a, b| a.1.total_cmp(&b.1).then(b.0.cmp(&a.0)));
+        match violated {
+            Some(_) if active.len() == M => return None,
+            Some((j, _)) => active.push((j, 0.0)),
+            None => return accept(r, &active, p, tol),
+        }
+    }
+    None
 }
 
-/// Two guesses of the active members. The first: those whose weight `t_j` exceeds their dual
-/// slack `(1 - ||B_j^T p||)` times the cost (complementarity drives one of the two to zero). On a
-/// fine grid the interior-point method spreads an active burn's weight over its neighbours,
-/// whose `||B_j^T p||` are nearly equal, and the slack takes them all; so the second keeps only
-/// those that are local maxima of the weight over the members in burn order (cyclically).
-/// Each is in member order.
-fn first_guesses<const M: usize>(
+/// The first guess of the active members: those whose weight `t_j` exceeds their dual slack
+/// `(1 - ||B_j^T p||)` times the cost (complementarity drives one of the two to zero), in member
+/// order. On a fine grid the interior-point method spreads an active burn's weight over its
+/// neighbours, whose `||B_j^T p||` are nearly equal: then this takes more than M of them and the
+/// polish waits for a later iterate. (A second guess, the local maxima of the weight, was tried
+/// and dropped: on the fine grids it rarely led to the optimum and its failures cost more than
+/// they saved.)
+fn first_guess<const M: usize>(
     members: &[Member<M>],
     x: &[Vector4<f64>],
     p: &SVector<f64, M>,
-) -> (Vec<usize>, Vec<usize>) {
+) -> Vec<usize> {
     let cost: f64 = x.iter().map(|xj| xj[0]).sum();
-    let slack: Vec<usize> = (0..members.len())
+    (0..members.len())
         .filter(|&j| x[j][0] > cost * (1.0 - members[j].block.tr_mul(p).norm()))
-        .collect();
-    let mut by_burn: Vec<usize> = (0..members.len()).collect();
-    by_burn.sort_by_key(|&j| members[j].burn);
-    let n = by_burn.len();
-    let weight = |i: usize| x[by_burn[i % n]][0];
-    let mut peaks: Vec<usize> = (0..n)
-        .filter(|&i| weight(i) >= weight(i + n - 1) && weight(i) > weight(i + 1))
-        .map(|i| by_burn[i])
-        .filter(|j| slack.contains(j))
-        .collect();
-    peaks.sort_unstable();
-    (slack, peaks)
+        .collect()
 }
 
 /// Newton's method on the optimality conditions of the burns `active` (member index, size
