@@ -491,12 +491,15 @@ impl<const M: usize> ImpulseProblem<M> {
             .zip(v.chunks_exact_mut(3))
         {
             let mut dual_norm2 = 0.0;
+            // Plain loops over the column: the sums in row order, as nalgebra's dot product for
+            // M = 5 and 6, without a vector built per column.
             for (col, x) in burn.chunks_exact(M).zip(vj.iter_mut()) {
-                let col = SVector::<f64, M>::from_column_slice(col);
-                *x += col.dot(&correction);
-                bv += col * *x;
+                *x += (0..M).fold(0.0, |u, i| u + col[i] * correction[i]);
+                for (i, &c) in col.iter().enumerate() {
+                    bv[i] += c * *x;
+                }
                 if score {
-                    let g = col.dot(p);
+                    let g = (0..M).fold(0.0, |u, i| u + col[i] * p[i]);
                     dual_norm2 += g * g;
                 }
             }

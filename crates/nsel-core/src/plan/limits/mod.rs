@@ -217,14 +217,16 @@ impl Windows {
     /// bounds included to 1e-12 rad.
     pub fn contains(&self, lambda: f64) -> bool {
         const EDGE: f64 = 1e-12;
+        if self.is_always() {
+            return true;
+        }
         let x = wrap_two_pi(lambda);
-        self.is_always()
-            || self.spans().iter().any(|&[a, b]| {
-                let turn = 2.0 * core::f64::consts::PI;
-                (x >= a - EDGE && x <= b + EDGE)
-                    || (b >= turn - EDGE && x <= EDGE)
-                    || (a <= EDGE && x >= turn - EDGE)
-            })
+        self.spans().iter().any(|&[a, b]| {
+            let turn = 2.0 * core::f64::consts::PI;
+            (x >= a - EDGE && x <= b + EDGE)
+                || (b >= turn - EDGE && x <= EDGE)
+                || (a <= EDGE && x >= turn - EDGE)
+        })
     }
 }
 

@@ -59,7 +59,13 @@ pub(super) fn local_maxima(scores: &[f64], threshold: f64, count: usize) -> Vec<
     let n = scores.len();
     let mut best: Vec<usize> = Vec::with_capacity(count + 1);
     for (j, &r) in scores.iter().enumerate() {
-        if r <= threshold || r < scores[(j + n - 1) % n] || r < scores[(j + 1) % n] {
+        if r <= threshold {
+            continue;
+        }
+        // The cyclic neighbours, without a division per burn.
+        let before = scores[if j == 0 { n - 1 } else { j - 1 }];
+        let after = scores[if j + 1 == n { 0 } else { j + 1 }];
+        if r < before || r < after {
             continue;
         }
         let at = best

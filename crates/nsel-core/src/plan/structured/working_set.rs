@@ -95,6 +95,8 @@ impl<const M: usize> WorkingSet<M> {
     /// Adds the grid points not yet in S, in the given order; returns how many were added.
     pub(super) fn insert(&mut self, b: &DMatrix<f64>, grid: Grid, points: &[usize]) -> usize {
         let before = self.members.len();
+        // One allocation for the round's points (a member is 30-odd f64s to move on regrowth).
+        self.members.reserve(points.len());
         for j in points.iter().map(|&k| grid.burn(k)) {
             if !self.in_set[j] {
                 self.in_set[j] = true;
