@@ -342,7 +342,10 @@ fn a_phase_free_target_is_the_five_element_target() {
 /// pinned again when the structured solver's end game became a Newton polish of the active burns
 /// (issue #19): the six structured entries moved, by at most 3.9e-12 relative except Example 3's
 /// shooting, 1.7e-10, where the shooting stopped at a final `a` error of 7e-9 m instead of 2e-8 m.
-/// The polished gaps are 0 to 1e-14 (they were 1e-12). The Clarabel entries did not move.
+/// The polished gaps are 0 to 1e-14 (they were 1e-12). The Clarabel entries did not move. And
+/// once more when the coarse grids that seed the structured solver were loosened to 1e-1 and 1e-4
+/// (issue #19): only Example 3's structured feedback moved, its cost and bound down by 3.0e-13
+/// relative (a different working set on one orbit, the same certified optimum).
 const EXAMPLE_BITS: [(u32, Strategy, SolverKind, [u64; 3]); 12] = [
     (
         1,
@@ -396,7 +399,7 @@ const EXAMPLE_BITS: [(u32, Strategy, SolverKind, [u64; 3]); 12] = [
         3,
         Strategy::Feedback,
         SolverKind::Structured,
-        [0x4030d40702716f8c, 0x4030d40702716f62, 0x3efec6a8d782f956],
+        [0x4030d407027169f8, 0x4030d407027169d0, 0x3efec6a8d782f88e],
     ),
     (
         3,

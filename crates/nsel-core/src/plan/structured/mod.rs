@@ -20,7 +20,7 @@
 //! each grid seeds the next finer one with the near-active local maxima of `||B_j^T p||` (scored
 //! only within two coarse cells of the coarse active burns) and two neighbours on each side, which
 //! usually contain that grid's active burns, so each grid takes one round. The coarse grids are
-//! solved to 1e-5 only (the coarsest to 1e-3); they just seed. A warm start (a previous
+//! solved to 1e-4 only (the coarsest to 1e-1); they just seed. A warm start (a previous
 //! solution's dual) seeds the full set of burns directly, from the peaks of `||B_j^T p||` over
 //! all burns.
 //!
@@ -78,9 +78,9 @@ use scan::{ladders, local_maxima, neighbourhood, score_burns, score_near};
 use working_set::{Restricted, WorkingSet};
 
 /// Tolerance (gap, residual and violation) on the coarse grids, which only seed the finer ones.
-const COARSE_TOL: f64 = 1e-5;
+const COARSE_TOL: f64 = 1e-4;
 /// Tolerance on the coarsest grid.
-const COARSEST_TOL: f64 = 1e-3;
+const COARSEST_TOL: f64 = 1e-1;
 /// Local maxima of `||B_j^T p||` seeding a working set from a dual p (coarse or warm start).
 const SEED_PEAKS: usize = 5;
 /// Seeding peaks must reach this fraction of the largest `||B_j^T p||`.

@@ -40,7 +40,7 @@ use crate::plan::rows::MAX_ROWS;
 /// [`POLISH_TRIES`] times (once per iteration), and only in a solve to a gap below
 /// [`POLISH_TARGET`].
 const POLISH_GAP: f64 = 1e-4;
-/// The coarse grids' solves, to 1e-5 and 1e-3, end within an iteration of [`POLISH_GAP`] anyway.
+/// The coarse grids' solves (to 1e-4, the coarsest to 1e-1) only seed: they are not polished.
 const POLISH_TARGET: f64 = 1e-8;
 /// Polish attempts per interior-point solve.
 const POLISH_TRIES: u32 = 3;
