@@ -221,18 +221,31 @@ const SYSTEM: usize = 2 * MAX_ROWS;
 /// Solves `a z = b` for the leading n x n block in place (z in `b`) by Gaussian elimination with
 /// partial pivoting; `None` when a pivot falls below [`PIVOT_RATIO`] of the largest entry.
 fn solve_dense(a: &mut [[f64; SYSTEM]; SYSTEM], b: &mut [f64; SYSTEM], n: usize) -> Option<()> {
-    let top = a[..n]
-        .iter()
-        .flat_map(|row| row[..n].iter())
-        .fold(0.0f64, |m, v| m.max(v.abs()));
+    // Plain comparisons (the system is small and solved at every Newton step): a NaN entry is
+    // never the largest, and its row's solution comes out NaN, which the caller rejects.
+    let mut top = 0.0f64;
+    for row in &a[..n] {
+        for v in &row[..n] {
+            if v.abs() > top {
+                top = v.abs();
+            }
+        }
+    }
     for c in 0..n {
-        let pivot =
-            (c..n).max_by(|&i, &j| a[i][c].abs().total_cmp(&a[j][c].abs()).then(j.cmp(&i)))?;
+        // The largest entry of column c on or below the diagonal, the first of equals.
+        let mut pivot = c;
+        for i in c + 1..n {
+            if a[i][c].abs() > a[pivot][c].abs() {
+                pivot = i;
+            }
+        }
         if a[pivot][c].abs() <= PIVOT_RATIO * top {
             return None;
         }
-        a.swap(c, pivot);
-        b.swap(c, pivot);
+        if pivot != c {
+            a.swap(c, pivot);
+            b.swap(c, pivot);
+        }
         let (upper, lower) = a.split_at_mut(c + 1);
         let row = &upper[c];
         for (r, below) in lower[..n - c - 1].iter_mut().enumerate() {

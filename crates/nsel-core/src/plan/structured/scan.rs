@@ -23,9 +23,14 @@ pub(super) fn score_near<const M: usize>(
 ) {
     scores.clear();
     scores.resize(grid.len, 0.0);
+    // Neighbouring centres share most of their windows: each point is scored once.
+    let mut scored = alloc::vec![false; grid.len];
     for &c in centres {
         for k in neighbourhood(c, WINDOW, grid.len) {
-            scores[k] = score(b, grid.burn(k), p);
+            if !scored[k] {
+                scored[k] = true;
+                scores[k] = score(b, grid.burn(k), p);
+            }
         }
     }
 }

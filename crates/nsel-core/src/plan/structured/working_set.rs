@@ -7,7 +7,7 @@ use alloc::vec::Vec;
 use nalgebra::{DMatrix, SMatrix, SVector, Vector3, Vector4};
 
 use super::grids::Grid;
-use super::kkt::{PackedMatrix, cholesky, gram, pack, unpack};
+use super::kkt::{PACKED_MAX, Packed, PackedMatrix, cholesky, gram, pack, unpack};
 use crate::plan::problem::symmetric_eigen;
 
 /// Initial trust-region radius R on the scaled dual (the scaled problem has unit-size data).
@@ -49,11 +49,13 @@ pub(super) struct Member<const M: usize> {
 impl<const M: usize> Member<M> {
     /// A member with the given block.
     pub(super) fn new(block: SMatrix<f64, M, 3>, burn: Option<usize>) -> Self {
-        Self {
-            block,
-            gram: pack(&(block * block.transpose())),
-            burn,
+        // Only the packed upper triangle of `block block^T`, each entry summed over the three
+        // columns in order.
+        let mut gram = [0.0; PACKED_MAX];
+        for (g, &(i, k)) in gram.iter_mut().zip(Packed::<M>::pairs()) {
+            *g = (0..3).fold(0.0, |u, c| u + block[(i, c)] * block[(k, c)]);
         }
+        Self { block, gram, burn }
     }
 
     /// Trust-region part k of [`trust_parts`]: `||p_rows|| <= radius` over the (up to) three rows
