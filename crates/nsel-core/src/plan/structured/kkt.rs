@@ -53,15 +53,6 @@ pub(super) fn gram<const M: usize>(members: &[Member<M>]) -> PackedMatrix {
     sum
 }
 
-/// The upper triangle of a symmetric matrix, packed as [`Packed::UPPER`].
-pub(super) fn pack<const M: usize>(m: &SMatrix<f64, M, M>) -> PackedMatrix {
-    let mut packed = [0.0; PACKED_MAX];
-    for (p, &(i, k)) in packed.iter_mut().zip(Packed::<M>::pairs()) {
-        *p = m[(i, k)];
-    }
-    packed
-}
-
 /// The symmetric matrix of a packed upper triangle.
 pub(super) fn unpack<const M: usize>(packed: &PackedMatrix) -> SMatrix<f64, M, M> {
     let mut m = SMatrix::zeros();

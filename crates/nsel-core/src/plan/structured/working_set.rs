@@ -7,7 +7,7 @@ use alloc::vec::Vec;
 use nalgebra::{DMatrix, SMatrix, SVector, Vector3, Vector4};
 
 use super::grids::Grid;
-use super::kkt::{PACKED_MAX, Packed, PackedMatrix, cholesky, gram, pack, unpack};
+use super::kkt::{PACKED_MAX, Packed, PackedMatrix, cholesky, gram, unpack};
 use crate::plan::problem::symmetric_eigen;
 
 /// Initial trust-region radius R on the scaled dual (the scaled problem has unit-size data).
