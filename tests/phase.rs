@@ -345,7 +345,11 @@ fn a_phase_free_target_is_the_five_element_target() {
 /// The polished gaps are 0 to 1e-14 (they were 1e-12). The Clarabel entries did not move. And
 /// once more when the coarse grids that seed the structured solver were loosened to 1e-1 and 1e-4
 /// (issue #19): only Example 3's structured feedback moved, its cost and bound down by 3.0e-13
-/// relative (a different working set on one orbit, the same certified optimum).
+/// relative (a different working set on one orbit, the same certified optimum). And when the
+/// structured solver's certificate stopped spreading a round-off correction over the burns that
+/// do not fire (`finish_on_support`; they are now exactly zero): Example 2's feedback moved in
+/// its final elements only (the fingerprint; dv and bound kept their bits), Example 3's feedback
+/// by 1.7e-13 and its shooting by 1.4e-14 relative.
 const EXAMPLE_BITS: [(u32, Strategy, SolverKind, [u64; 3]); 12] = [
     (
         1,
@@ -375,7 +379,7 @@ const EXAMPLE_BITS: [(u32, Strategy, SolverKind, [u64; 3]); 12] = [
         2,
         Strategy::Feedback,
         SolverKind::Structured,
-        [0x402ee70ba8cd5c90, 0x402ee70ba8cd5c30, 0xbd0d2e236644a81e],
+        [0x402ee70ba8cd5c90, 0x402ee70ba8cd5c30, 0x3d849da75c678b64],
     ),
     (
         2,
@@ -399,7 +403,7 @@ const EXAMPLE_BITS: [(u32, Strategy, SolverKind, [u64; 3]); 12] = [
         3,
         Strategy::Feedback,
         SolverKind::Structured,
-        [0x4030d407027169f8, 0x4030d407027169d0, 0x3efec6a8d782f88e],
+        [0x4030d40702716d29, 0x4030d40702716d01, 0x3efec6a8d782fe34],
     ),
     (
         3,
@@ -411,7 +415,7 @@ const EXAMPLE_BITS: [(u32, Strategy, SolverKind, [u64; 3]); 12] = [
         3,
         Strategy::Shooting,
         SolverKind::Structured,
-        [0x4030c3daa50c3d4c, 0x4030c3daa50c3d4c, 0x3efec6a8e860f9db],
+        [0x4030c3daa50c3d0c, 0x4030c3daa50c3d0c, 0x3efec6a8d79f0220],
     ),
     (
         3,

@@ -415,3 +415,35 @@ fn newton_polish_agrees_with_the_interior_point_end_game() {
         "{saved} iterations saved in all"
     );
 }
+
+/// The number of burns with any non-zero component.
+fn firing_burns(s: &ImpulseSolution) -> usize {
+    s.dv.iter().filter(|d| d.iter().any(|&x| x != 0.0)).count()
+}
+
+/// The structured certificate evaluates the primal on its support (`finish_on_support`): the
+/// burns that do not fire are exactly zero, not a round-off residue, at most M burns fire, and
+/// the bound never exceeds the cost (at an optimum they agree to round-off) on Examples 1-3 over
+/// the spacings, while Clarabel's interior point leaves a residue on nearly every slot.
+#[test]
+fn burns_off_the_support_are_exactly_zero() {
+    for k in 1..=3 {
+        let s = paper_example(k).unwrap();
+        let n0 = s.initial.to_nonsingular().unwrap();
+        let de = s.target_elements().unwrap().error_from(&n0);
+        for spacing_deg in SPACINGS_DEG {
+            let b = control_matrix(&n0, f64::to_radians(spacing_deg), MU).unwrap();
+            let problem = ImpulseProblem::new(&b, &de).unwrap();
+            let solution = structured(&problem);
+            assert_certified(&b, &de, &solution);
+            let firing = firing_burns(&solution);
+            let name = format!("example {k} at {spacing_deg} deg");
+            assert!((1..=5).contains(&firing), "{name}: {firing} burns fire");
+            assert!(solution.lower_bound <= solution.cost, "{name}");
+            if spacing_deg == 5.0 {
+                let dense = firing_burns(&reference(&problem));
+                assert!(dense > 5, "{name}: Clarabel fires {dense} slots");
+            }
+        }
+    }
+}

@@ -150,9 +150,10 @@ def test_windows_utc_keep_the_burns_in_time_and_cost_more(tmp_path: Path) -> Non
     limits = nsel.Limits(windows_utc=[HALF_OF_THE_SECOND_ORBIT])
     p = example3(limits=limits, epoch=EPOCH, strategy="shooting")
     assert p.total_dv == pytest.approx(from_file.total_dv, rel=1e-12)
-    # Converted with the plan's epoch: every burn with dv inside the window, as flown.
+    # Converted with the plan's epoch: every burn with dv inside the window, as flown (the plan's
+    # burns; the slots that do not fire are exactly zero).
     t = p.burn_time[p.dv_magnitude > 0.0]
-    assert t.size > 5 and np.all((t >= 86_400.0) & (t <= 129_600.0))
+    assert t.size >= 2 and np.all((t >= 86_400.0) & (t <= 129_600.0))
     assert p.total_dv > example3(strategy="shooting").total_dv * 1.01
     assert limits.windows_utc == [HALF_OF_THE_SECOND_ORBIT]
     assert repr(limits).endswith(f"windows_utc=[('{start}', '{end}')])")

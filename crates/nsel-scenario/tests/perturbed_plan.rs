@@ -86,8 +86,17 @@ fn perturbed_example3_shooting_reaches_target_in_one_orbit() {
     let difference = plan.total_dv() - two_body.total_dv();
     println!("perturbed - two-body shooting cost: {difference:.6} m/s");
     assert!(difference.abs() < 0.05 * two_body.total_dv());
-    // The flight differs from two-body: the perturbed burns are not the Kepler ones.
-    assert_ne!(plan.burns[0].dv_local, two_body.burns[0].dv_local);
+    // The flight differs from two-body: the perturbed burns are not the Kepler ones (the slots
+    // that do not fire are exactly zero in both).
+    let largest = |p: &Plan| {
+        p.burns
+            .iter()
+            .map(|b| b.dv_local)
+            .max_by(|a, b| a.norm().total_cmp(&b.norm()))
+            .unwrap()
+    };
+    assert!(largest(&plan).norm() > 1.0);
+    assert_ne!(largest(&plan), largest(&two_body));
 }
 
 #[test]

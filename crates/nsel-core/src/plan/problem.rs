@@ -46,6 +46,9 @@ use crate::{Error, Result, SolverStatus};
 
 /// An entry of B below this fraction of its column's 2-norm is round-off (1000 machine epsilons).
 pub const ROUND_OFF: f64 = 1e3 * f64::EPSILON;
+/// Largest residual `||de' - B'v||_inf`, relative to `||de'||_inf`, that a solver's primal
+/// projected along its own support may keep in [`ImpulseProblem::finish_on_support`]: round-off.
+const SUPPORT_RESIDUAL: f64 = 1e-14;
 
 /// Relative size below which an eigenvalue of `B B^T` counts as zero (the direction is unreachable).
 const NULL_EIGENVALUE: f64 = 1e-13;
@@ -461,19 +464,14 @@ impl<const M: usize> ImpulseProblem<M> {
         status: SolverStatus,
         iterations: u32,
     ) -> Result<ImpulseSolution> {
-        self.finish_owned(v.to_vec(), p, None, status, iterations)
+        self.finish_owned(v.to_vec(), p, status, iterations)
     }
 
-    /// As [`ImpulseProblem::finish`], taking the primal by value, and optionally the largest
-    /// `||B'_j^T p||^2` over all burns when the solver has just computed it for this p (the
-    /// structured solver's last scan): the pass over B is then one dot product per column
-    /// shorter. The scan sums in the order of nalgebra's dot product for every M but 4, so the
-    /// result is the same to the bit (for M = 4 to round-off).
+    /// As [`ImpulseProblem::finish`], taking the primal by value.
     pub(crate) fn finish_owned(
         &self,
         mut v: Vec<f64>,
         p: &SVector<f64, M>,
-        dual_norm2_max: Option<f64>,
         status: SolverStatus,
         iterations: u32,
     ) -> Result<ImpulseSolution> {
@@ -483,7 +481,6 @@ impl<const M: usize> ImpulseProblem<M> {
         let mut bv = SVector::<f64, M>::zeros();
         let mut cost_scaled = 0.0;
         let mut worst: f64 = 0.0;
-        let score = dual_norm2_max.is_none();
         for (burn, vj) in self
             .b
             .as_slice()
@@ -491,22 +488,71 @@ impl<const M: usize> ImpulseProblem<M> {
             .zip(v.chunks_exact_mut(3))
         {
             let mut dual_norm2 = 0.0;
-            // Plain loops over the column: the sums in row order, as nalgebra's dot product for
-            // M = 5 and 6, without a vector built per column.
+            // Plain loops over the column: the sums in row order, as nalgebra's dot product,
+            // without a vector built per column.
             for (col, x) in burn.chunks_exact(M).zip(vj.iter_mut()) {
                 *x += (0..M).fold(0.0, |u, i| u + col[i] * correction[i]);
                 for (i, &c) in col.iter().enumerate() {
                     bv[i] += c * *x;
                 }
-                if score {
-                    let g = (0..M).fold(0.0, |u, i| u + col[i] * p[i]);
-                    dual_norm2 += g * g;
-                }
+                let g = (0..M).fold(0.0, |u, i| u + col[i] * p[i]);
+                dual_norm2 += g * g;
             }
             cost_scaled += sqrt(vj[0] * vj[0] + vj[1] * vj[1] + vj[2] * vj[2]);
             worst = worst.max(dual_norm2);
         }
-        let worst = sqrt(dual_norm2_max.unwrap_or(worst));
+        self.conclude(&v, p, bv, cost_scaled, worst, status, iterations)
+    }
+
+    /// As [`ImpulseProblem::finish`] for a primal the solver has already projected onto
+    /// `B'v = de'` along its own support (the structured solver's active burns, to round-off),
+    /// with `dual_norm2_max` the largest `||B'_j^T p||^2` over all burns from the solver's last
+    /// scan of this p. The primal is taken as it is, so the burns outside its support stay
+    /// exactly zero, and the pass is over the support only: B'v, the cost and the residual are
+    /// evaluated as in `finish_owned`, the bound from p scaled into the dual feasible set.
+    pub(crate) fn finish_on_support(
+        &self,
+        v: Vec<f64>,
+        p: &SVector<f64, M>,
+        dual_norm2_max: f64,
+        status: SolverStatus,
+        iterations: u32,
+    ) -> Result<ImpulseSolution> {
+        let mut bv = SVector::<f64, M>::zeros();
+        let mut cost_scaled = 0.0;
+        for (burn, vj) in self.b.as_slice().chunks_exact(3 * M).zip(v.chunks_exact(3)) {
+            if vj.iter().all(|&x| x == 0.0) {
+                continue;
+            }
+            for (col, &x) in burn.chunks_exact(M).zip(vj) {
+                for (i, &c) in col.iter().enumerate() {
+                    bv[i] += c * x;
+                }
+            }
+            cost_scaled += sqrt(vj[0] * vj[0] + vj[1] * vj[1] + vj[2] * vj[2]);
+        }
+        // A support that does not carry the residual away (it leaves more than round-off) gets
+        // the least-norm projection over every burn after all.
+        if (self.de - bv).amax() > SUPPORT_RESIDUAL * self.de.amax() {
+            return self.finish_owned(v, p, status, iterations);
+        }
+        self.conclude(&v, p, bv, cost_scaled, dual_norm2_max, status, iterations)
+    }
+
+    /// The solution in the caller's units from the scaled primal `v`, its `B'v`, its scaled cost
+    /// and the largest `||B'_j^T p||^2` over all burns.
+    #[allow(clippy::too_many_arguments)]
+    fn conclude(
+        &self,
+        v: &[f64],
+        p: &SVector<f64, M>,
+        bv: SVector<f64, M>,
+        cost_scaled: f64,
+        dual_norm2_max: f64,
+        status: SolverStatus,
+        iterations: u32,
+    ) -> Result<ImpulseSolution> {
+        let worst = sqrt(dual_norm2_max);
         let constraint_residual = {
             let (r, norm) = ((self.de - bv).norm(), self.de.norm());
             if norm > 0.0 { r / norm } else { r }
@@ -523,8 +569,10 @@ impl<const M: usize> ImpulseProblem<M> {
         // The bound of the change the burns make, B'v: by Cauchy-Schwarz it is at most their cost
         // for any dual-feasible p, whatever round-off is left in B'v - de' (reported as
         // `constraint_residual`); p . de' would be the bound of a change the plan misses by that
-        // residual, and on ill-conditioned B can exceed the cost.
-        let lower_bound = sigma * p_feasible.dot(&bv);
+        // residual, and on ill-conditioned B can exceed the cost. In exact arithmetic the bound
+        // is at most the cost; at an optimum the two sums are equal, and a bound an ulp or two
+        // above the cost is their round-off: it is reported as the cost.
+        let lower_bound = (sigma * p_feasible.dot(&bv)).min(cost);
         let totals = [cost, lower_bound];
         require_finite_result("the impulse solution", dv.iter().flatten().chain(&totals))?;
         Ok(ImpulseSolution {
@@ -571,7 +619,7 @@ impl<const M: usize> ImpulseProblem<M> {
             let d = self.row_scale[i];
             if d > 0.0 { dual[i] / d } else { 0.0 }
         });
-        self.finish_owned(v, &p, None, status, iterations)
+        self.finish_owned(v, &p, status, iterations)
     }
 
     /// `dv` (m/s per burn) moved along the burns marked in `active` by the least-norm change that

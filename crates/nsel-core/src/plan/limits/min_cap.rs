@@ -161,7 +161,7 @@ pub fn min_feasible_cap_of<const M: usize>(problem: &ImpulseProblem<M>) -> Resul
     for x in &mut v {
         *x /= lambda;
     }
-    let projected = problem.finish_owned(v, &SVector::zeros(), None, SolverStatus::Solved, 0)?;
+    let projected = problem.finish_owned(v, &SVector::zeros(), SolverStatus::Solved, 0)?;
     let upper = projected
         .dv
         .iter()

@@ -269,8 +269,7 @@ pub fn solve_capped<const M: usize>(
         }
     }
     let v = polish(problem, &barrier, mu);
-    let mut solution =
-        problem.finish_owned(v, &barrier.p, None, SolverStatus::Solved, iterations)?;
+    let mut solution = problem.finish_owned(v, &barrier.p, SolverStatus::Solved, iterations)?;
     certify_capped(problem, &barrier.p, cap, &mut solution);
     Ok(solution)
 }

@@ -203,12 +203,13 @@ pub fn solve_structured<const M: usize>(
         };
         restricted = search.converge(&mut set, grid, centred)?;
     }
-    // The last scan scored every burn against this dual, in the order `finish` would.
+    // The last scan scored every burn against this dual, and the primal is projected along the
+    // active burns: the certificate needs a pass over the burns that fire only.
     let dual_norm2_max = search.scores.iter().copied().fold(0.0, f64::max);
-    problem.finish_owned(
+    problem.finish_on_support(
         set.polished_primal(&restricted, search.de),
         &restricted.dual,
-        Some(dual_norm2_max),
+        dual_norm2_max,
         SolverStatus::Solved,
         search.iterations,
     )
