@@ -10,7 +10,7 @@ use nsel::plan::examples::paper_example;
 use nsel::plan::{
     ImpulseProblem, ImpulseSolution, StructuredOptions, control_matrix, solve_structured,
 };
-use nsel::{ClassicalElements, Error};
+use nsel::{ClassicalElements, Error, SolverStatus};
 use proptest::prelude::*;
 
 /// Clarabel as tight as it goes on these problems: it reaches about 1e-10 relative gap, and on a
@@ -446,4 +446,24 @@ fn burns_off_the_support_are_exactly_zero() {
             }
         }
     }
+}
+
+/// A certificate is never made up: a non-finite dual handed to `certify` is an error, not a
+/// bound equal to the cost (the bound is capped at the cost only for round-off).
+#[test]
+fn a_non_finite_dual_is_not_certified() {
+    let (b, de) = first_orbit(3);
+    let problem = ImpulseProblem::new(&b, &de).unwrap();
+    let solution = structured(&problem);
+    let mut dual = solution.dual.clone();
+    dual[0] = f64::NAN;
+    let certified = problem.certify(&solution.dv, &dual, SolverStatus::Solved, 0);
+    assert!(
+        matches!(certified, Err(Error::NonFiniteResult { .. })),
+        "{certified:?}"
+    );
+    let again = problem
+        .certify(&solution.dv, &solution.dual, SolverStatus::Solved, 0)
+        .unwrap();
+    assert!(again.lower_bound <= again.cost && again.relative_gap() <= 1e-10);
 }

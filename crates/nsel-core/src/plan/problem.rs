@@ -571,8 +571,10 @@ impl<const M: usize> ImpulseProblem<M> {
         // `constraint_residual`); p . de' would be the bound of a change the plan misses by that
         // residual, and on ill-conditioned B can exceed the cost. In exact arithmetic the bound
         // is at most the cost; at an optimum the two sums are equal, and a bound an ulp or two
-        // above the cost is their round-off: it is reported as the cost.
-        let lower_bound = (sigma * p_feasible.dot(&bv)).min(cost);
+        // above the cost is their round-off: it is reported as the cost. (A comparison, not
+        // `min`: a NaN bound must stay NaN and be rejected below, not become the cost.)
+        let bound = sigma * p_feasible.dot(&bv);
+        let lower_bound = if bound > cost { cost } else { bound };
         let totals = [cost, lower_bound];
         require_finite_result("the impulse solution", dv.iter().flatten().chain(&totals))?;
         Ok(ImpulseSolution {
