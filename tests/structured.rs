@@ -10,7 +10,7 @@ use nsel::plan::examples::paper_example;
 use nsel::plan::{
     ImpulseProblem, ImpulseSolution, StructuredOptions, control_matrix, solve_structured,
 };
-use nsel::{ClassicalElements, Error, SolverStatus};
+use nsel::{ClassicalElements, Error, NonsingularElements, SolverStatus};
 use proptest::prelude::*;
 
 /// Clarabel as tight as it goes on these problems: it reaches about 1e-10 relative gap, and on a
@@ -129,10 +129,16 @@ proptest! {
 
 /// The first-orbit problem of the paper's example k: B at the initial elements, de to the target.
 fn first_orbit(k: u32) -> (DMatrix<f64>, Vector5<f64>) {
+    let spacing = paper_example(k).unwrap().burn_spacing;
+    let (n0, de) = start_and_change(k);
+    (control_matrix(&n0, spacing, MU).unwrap(), de)
+}
+
+/// Example k's start elements and the change of its first orbit.
+fn start_and_change(k: u32) -> (NonsingularElements, Vector5<f64>) {
     let s = paper_example(k).unwrap();
     let n0 = s.initial.to_nonsingular().unwrap();
-    let b = control_matrix(&n0, s.burn_spacing, MU).unwrap();
-    (b, s.target_elements().unwrap().error_from(&n0))
+    (n0, s.target_elements().unwrap().error_from(&n0))
 }
 
 #[test]
@@ -363,9 +369,7 @@ fn newton_polish_agrees_with_the_interior_point_end_game() {
     };
     let mut cases: Vec<(DMatrix<f64>, Vector5<f64>, String)> = Vec::new();
     for k in 1..=3 {
-        let s = paper_example(k).unwrap();
-        let n0 = s.initial.to_nonsingular().unwrap();
-        let de = s.target_elements().unwrap().error_from(&n0);
+        let (n0, de) = start_and_change(k);
         for spacing_deg in [5.0, 1.0] {
             let b = control_matrix(&n0, f64::to_radians(spacing_deg), MU).unwrap();
             cases.push((b, de, format!("example {k} at {spacing_deg} deg")));
@@ -428,9 +432,7 @@ fn firing_burns(s: &ImpulseSolution) -> usize {
 #[test]
 fn burns_off_the_support_are_exactly_zero() {
     for k in 1..=3 {
-        let s = paper_example(k).unwrap();
-        let n0 = s.initial.to_nonsingular().unwrap();
-        let de = s.target_elements().unwrap().error_from(&n0);
+        let (n0, de) = start_and_change(k);
         for spacing_deg in SPACINGS_DEG {
             let b = control_matrix(&n0, f64::to_radians(spacing_deg), MU).unwrap();
             let problem = ImpulseProblem::new(&b, &de).unwrap();

@@ -498,7 +498,7 @@ impl<const M: usize> ImpulseProblem<M> {
                 let g = (0..M).fold(0.0, |u, i| u + col[i] * p[i]);
                 dual_norm2 += g * g;
             }
-            cost_scaled += sqrt(vj[0] * vj[0] + vj[1] * vj[1] + vj[2] * vj[2]);
+            cost_scaled += burn_norm(vj);
             worst = worst.max(dual_norm2);
         }
         self.conclude(&v, p, bv, cost_scaled, worst, status, iterations)
@@ -518,24 +518,16 @@ impl<const M: usize> ImpulseProblem<M> {
         status: SolverStatus,
         iterations: u32,
     ) -> Result<ImpulseSolution> {
-        let mut bv = SVector::<f64, M>::zeros();
-        let mut cost_scaled = 0.0;
-        for (burn, vj) in self.b.as_slice().chunks_exact(3 * M).zip(v.chunks_exact(3)) {
-            if vj.iter().all(|&x| x == 0.0) {
-                continue;
-            }
-            for (col, &x) in burn.chunks_exact(M).zip(vj) {
-                for (i, &c) in col.iter().enumerate() {
-                    bv[i] += c * x;
-                }
-            }
-            cost_scaled += sqrt(vj[0] * vj[0] + vj[1] * vj[1] + vj[2] * vj[2]);
-        }
+        let bv = self.times(&v);
         // A support that does not carry the residual away (it leaves more than round-off) gets
         // the least-norm projection over every burn after all.
         if (self.de - bv).amax() > SUPPORT_RESIDUAL * self.de.amax() {
             return self.finish_owned(v, p, status, iterations);
         }
+        let cost_scaled = v
+            .chunks_exact(3)
+            .filter(|vj| vj.iter().any(|&x| x != 0.0))
+            .fold(0.0, |sum, vj| sum + burn_norm(vj));
         self.conclude(&v, p, bv, cost_scaled, dual_norm2_max, status, iterations)
     }
 
@@ -716,6 +708,11 @@ impl<const M: usize> ImpulseProblem<M> {
         }
         out
     }
+}
+
+/// `||v_j||` of one burn's three scaled components.
+fn burn_norm(vj: &[f64]) -> f64 {
+    sqrt(vj[0] * vj[0] + vj[1] * vj[1] + vj[2] * vj[2])
 }
 
 /// Eigenvalues and eigenvectors of a symmetric M x M matrix given by its upper triangle.

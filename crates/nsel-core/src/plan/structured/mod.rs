@@ -29,8 +29,10 @@
 //! interior-point method gains one or two digits an iteration, and it falls back on the
 //! interior-point method whenever its point is not optimal to the tolerances.
 //!
-//! Then p is dual feasible for every burn and the restricted primal satisfies `B v = de`, so
-//! [`ImpulseProblem::finish`] certifies the pair.
+//! Then p is dual feasible for every burn and the restricted primal satisfies `B v = de` (its
+//! residual removed along the active burns), so the problem's certificate holds for the pair: as
+//! [`ImpulseProblem::finish`] would, but evaluated on the burns that fire, which keeps the others
+//! exactly zero.
 //!
 //! When the burns of S do not span the element space, two cases: if de lies in their span (B
 //! itself may have rank below m, e.g. N = 1), the dual is confined to that span, the directions

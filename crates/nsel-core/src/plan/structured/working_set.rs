@@ -193,7 +193,7 @@ impl<const M: usize> WorkingSet<M> {
             let Some(j) = m.burn else { continue };
             r -= m.block * Vector3::new(x[1], x[2], x[3]);
             if x[0] > ACTIVE_WEIGHT * cost {
-                gram_active += m.block * m.block.transpose();
+                gram_active += unpack(&m.gram);
                 active.push((j, m));
             }
         }
